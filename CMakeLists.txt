@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(takeoff VERSION 0.1.0 DESCRIPTION "Marker-free take-off analysis from one static camera"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TAKEOFF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TAKEOFF_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(TAKEOFF_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TAKEOFF_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+include(cmake/TakeoffHelpers.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(src/takeoff)
+set(TAKEOFF_LAYERS ${TAKEOFF_LAYERS})
+add_subdirectory(apps/takeoff)
+
+if(TAKEOFF_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TAKEOFF_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+if(TAKEOFF_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,6 @@
+# One Google Benchmark program per module (bench/<module>_benchmark.cc).
+foreach(module IN LISTS TAKEOFF_LAYERS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}_benchmark.cc AND TARGET takeoff_${module})
+    takeoff_add_benchmark(${module}_benchmark SOURCES ${module}_benchmark.cc LINK takeoff::${module})
+  endif()
+endforeach()
