@@ -26,5 +26,6 @@ struct Subcommand {
 };
 
 Subcommand AddInfoCommand(CLI::App& parent, const GlobalFlags& global);
+Subcommand AddEvalCommand(CLI::App& parent, const GlobalFlags& global);
 
 }  // namespace takeoff::app

@@ -1,0 +1,237 @@
+#include "takeoff/biomech/jump_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "takeoff/biomech/rotation.h"
+#include "takeoff/core/error.h"
+
+namespace takeoff {
+namespace {
+
+// Frame classes for the flight search.
+enum class FrameState { kContact, kAir, kLost };
+
+double Median(std::vector<double> values) {
+  const size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + mid, values.end());
+  double median = values[mid];
+  if (values.size() % 2 == 0) {
+    median = 0.5 * (median + *std::max_element(values.begin(), values.begin() + mid));
+  }
+  return median;
+}
+
+// Sub-frame instant of leaving (`rising`) or reaching the floor from frames
+// [begin, end] of the series; see jump_metrics.h.
+std::optional<double> ParabolaInstant(const BodySeries& series, const FootContactSeries& contact,
+                                      const BallisticFit& fit, int begin, int end, bool rising,
+                                      const JumpMetricsOptions& options) {
+  const double apex_time = fit.ApexTime();
+  std::vector<double> instants;
+  for (int f = std::max(begin, 0); f <= std::min(end, series.size() - 1); ++f) {
+    const FootContact& c = contact.frames[f];
+    if (!c.valid) continue;
+    const double t = series.samples[f].time_s;
+    if (rising ? t >= apex_time : t <= apex_time) continue;
+    const double clearance = c.raw_clearance_m;
+    if (clearance < options.liftoff_min_clearance_m ||
+        clearance > options.liftoff_max_clearance_m) {
+      continue;
+    }
+    const std::optional<double> instant = fit.TimeAtHeight(fit.PositionAt(t).z() - clearance, rising);
+    if (instant) instants.push_back(*instant);
+  }
+  if (instants.empty()) return std::nullopt;
+  return Median(instants);
+}
+
+// Interpolated instant where the raw clearance crosses the lift-off
+// clearance between frames `a` and `b` (a < b; either may be lost).
+double ThresholdInstant(const BodySeries& series, const FootContactSeries& contact, int a, int b,
+                        const JumpMetricsOptions& options) {
+  const double ta = series.samples[a].time_s;
+  const double tb = series.samples[b].time_s;
+  const FootContact& ca = contact.frames[a];
+  const FootContact& cb = contact.frames[b];
+  if (!ca.valid || !cb.valid || ca.raw_clearance_m == cb.raw_clearance_m) return 0.5 * (ta + tb);
+  const double fraction = std::clamp((options.liftoff_min_clearance_m - ca.raw_clearance_m) /
+                                         (cb.raw_clearance_m - ca.raw_clearance_m),
+                                     0.0, 1.0);
+  return ta + fraction * (tb - ta);
+}
+
+// Largest horizontal distance between the foot keypoints on the floor.
+double BaseOfSupport(const BodySample& sample, const FootContactSeries& contact) {
+  std::vector<Eigen::Vector2d> points;
+  for (int k = 0; k < 4; ++k) {
+    if (contact.Clearance(sample, k) < contact.clearance_threshold_m) {
+      points.push_back(sample.at(kFootKeypoints[k]).head<2>());
+    }
+  }
+  double extent = 0.0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    for (size_t j = i + 1; j < points.size(); ++j) {
+      extent = std::max(extent, (points[i] - points[j]).norm());
+    }
+  }
+  return extent;
+}
+
+// Angle between the two thighs (hip → knee).
+double SplitAngle(const BodySample& sample) {
+  const Eigen::Vector3d left = sample.at(Keypoint::kLeftKnee) - sample.at(Keypoint::kLeftHip);
+  const Eigen::Vector3d right = sample.at(Keypoint::kRightKnee) - sample.at(Keypoint::kRightHip);
+  if (left.norm() < 1e-9 || right.norm() < 1e-9) return 0.0;
+  return std::atan2(left.cross(right).norm(), left.dot(right));
+}
+
+}  // namespace
+
+void JumpMetricsOptions::Check() const {
+  CheckOption(gravity_mps2 > 0.0, "gravity_mps2", gravity_mps2, "gravity_mps2 > 0");
+  CheckOption(min_flight_time_s >= 0.0, "min_flight_time_s", min_flight_time_s,
+              "min_flight_time_s >= 0");
+  CheckOption(min_flight_frames >= 2, "min_flight_frames", min_flight_frames,
+              "min_flight_frames >= 2");
+  CheckOption(liftoff_min_clearance_m > 0.0, "liftoff_min_clearance_m", liftoff_min_clearance_m,
+              "liftoff_min_clearance_m > 0");
+  CheckOption(liftoff_max_clearance_m > liftoff_min_clearance_m, "liftoff_max_clearance_m",
+              liftoff_max_clearance_m, "liftoff_max_clearance_m > liftoff_min_clearance_m");
+  CheckOption(instant_search_frames >= 1, "instant_search_frames", instant_search_frames,
+              "instant_search_frames >= 1");
+}
+
+std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContactSeries& contact,
+                                      const JumpMetricsOptions& options) {
+  options.Check();
+  const int num_frames = series.size();
+  CheckOption(static_cast<int>(contact.frames.size()) == num_frames, "contact.frames.size()",
+              static_cast<double>(contact.frames.size()),
+              "contact.frames.size() == number of frames = " + std::to_string(num_frames));
+  std::vector<FrameState> state(num_frames, FrameState::kLost);
+  for (int f = 0; f < num_frames; ++f) {
+    if (contact.frames[f].valid) {
+      state[f] = contact.frames[f].any() ? FrameState::kContact : FrameState::kAir;
+    }
+  }
+  const double g = options.gravity_mps2;
+  std::vector<JumpMetrics> jumps;
+  int previous_landing = -1;
+  int f = 0;
+  while (f < num_frames) {
+    // A candidate flight: contact at `a`, then air or lost frames, contact at `b`.
+    if (state[f] != FrameState::kContact || f + 1 >= num_frames ||
+        state[f + 1] == FrameState::kContact) {
+      ++f;
+      continue;
+    }
+    const int a = f;
+    int b = a + 1;
+    while (b < num_frames && state[b] != FrameState::kContact) ++b;
+    f = b;
+    if (b >= num_frames) break;  // the series ends in the air: no landing to measure
+
+    // Fit frames: airborne by height, not merely by foot speed.
+    std::vector<int> air_frames, fit_frames;
+    for (int k = a + 1; k < b; ++k) {
+      if (state[k] != FrameState::kAir) continue;
+      air_frames.push_back(k);
+      const FootContact& c = contact.frames[k];
+      if (std::min(c.left_clearance_m, c.right_clearance_m) >= contact.clearance_threshold_m) {
+        fit_frames.push_back(k);
+      }
+    }
+    if (static_cast<int>(fit_frames.size()) < options.min_flight_frames) fit_frames = air_frames;
+    if (static_cast<int>(fit_frames.size()) < options.min_flight_frames) continue;
+    std::vector<double> times;
+    std::vector<Eigen::Vector3d> positions;
+    for (const int k : fit_frames) {
+      times.push_back(series.samples[k].time_s);
+      positions.push_back(series.samples[k].com_in_world);
+    }
+    JumpMetrics jump;
+    jump.flight_fit = FitBallistic(times, positions, g);
+    jump.num_fit_frames = static_cast<int>(fit_frames.size());
+    const BallisticFit& fit = jump.flight_fit;
+
+    // Sub-frame instants.
+    const int search = options.instant_search_frames;
+    const std::optional<double> takeoff_instant = ParabolaInstant(
+        series, contact, fit, a - search + 1, fit_frames.front() + search - 1, true, options);
+    const std::optional<double> landing_instant = ParabolaInstant(
+        series, contact, fit, fit_frames.back() - search + 1, b + search - 1, false, options);
+    jump.takeoff_method =
+        takeoff_instant ? InstantMethod::kFlightParabola : InstantMethod::kThresholdCrossing;
+    jump.landing_method =
+        landing_instant ? InstantMethod::kFlightParabola : InstantMethod::kThresholdCrossing;
+    const int lower = std::max(a - search, previous_landing + 1);
+    double takeoff_time =
+        takeoff_instant ? *takeoff_instant : ThresholdInstant(series, contact, a, a + 1, options);
+    takeoff_time = std::clamp(takeoff_time, series.samples[std::max(lower, 0)].time_s,
+                              series.samples[fit_frames.front()].time_s);
+    double landing_time =
+        landing_instant ? *landing_instant : ThresholdInstant(series, contact, b - 1, b, options);
+    landing_time = std::clamp(landing_time, series.samples[fit_frames.back()].time_s,
+                              series.samples[std::min(b + search, num_frames - 1)].time_s);
+    jump.takeoff_time_s = takeoff_time;
+    jump.landing_time_s = landing_time;
+    jump.flight_time_s = landing_time - takeoff_time;
+    if (jump.flight_time_s < options.min_flight_time_s) continue;
+
+    constexpr double kTimeEpsilonS = 1e-9;
+    jump.takeoff_frame = std::max(lower, 0);
+    for (int k = std::max(lower, 0); k < num_frames; ++k) {
+      if (series.samples[k].time_s <= takeoff_time + kTimeEpsilonS) jump.takeoff_frame = k;
+      else break;
+    }
+    jump.landing_frame = b;
+    for (int k = fit_frames.back(); k < num_frames; ++k) {
+      if (series.samples[k].time_s >= landing_time - kTimeEpsilonS) {
+        jump.landing_frame = k;
+        break;
+      }
+    }
+
+    // Kinematics from the fit.
+    jump.takeoff_velocity_mps = fit.VelocityAt(takeoff_time);
+    jump.takeoff_speed_mps = jump.takeoff_velocity_mps.norm();
+    const double horizontal_speed = jump.takeoff_velocity_mps.head<2>().norm();
+    jump.takeoff_angle_rad = std::atan2(jump.takeoff_velocity_mps.z(), horizontal_speed);
+    jump.takeoff_com_in_world = fit.PositionAt(takeoff_time);
+    jump.landing_com_in_world = fit.PositionAt(landing_time);
+    const double vz = jump.takeoff_velocity_mps.z();
+    jump.height_m = vz > 0.0 ? vz * vz / (2.0 * g) : 0.0;
+    jump.com_peak_height_m = jump.takeoff_com_in_world.z() + jump.height_m;
+    jump.height_from_flight_time_m = g * jump.flight_time_s * jump.flight_time_s / 8.0;
+    jump.distance_m = horizontal_speed * jump.flight_time_s;
+
+    // Lost frames, rotation, split, base of support.
+    for (int k = jump.takeoff_frame; k <= jump.landing_frame; ++k) {
+      if (!series.samples[k].valid) ++jump.num_lost_flight_frames;
+    }
+    jump.rests_on_lost_frames = jump.num_lost_flight_frames > 0;
+    const FlightRotation rotation =
+        MeasureFlightRotation(series, jump.takeoff_frame, jump.landing_frame);
+    jump.somersault_rad = rotation.somersault_rad;
+    jump.twist_rad = rotation.twist_rad;
+    for (int k = jump.takeoff_frame + 1; k < jump.landing_frame; ++k) {
+      if (series.samples[k].valid) {
+        jump.max_split_rad = std::max(jump.max_split_rad, SplitAngle(series.samples[k]));
+      }
+    }
+    for (int k = jump.takeoff_frame; k >= std::max(lower, 0); --k) {
+      if (series.samples[k].valid) {
+        jump.base_of_support_at_takeoff_m = BaseOfSupport(series.samples[k], contact);
+        break;
+      }
+    }
+    previous_landing = jump.landing_frame;
+    jumps.push_back(jump);
+  }
+  return jumps;
+}
+
+}  // namespace takeoff
