@@ -1,4 +1,6 @@
 add_executable(takeoff
   main.cc
-  info_command.cc)
-target_link_libraries(takeoff PRIVATE takeoff::core takeoff::io CLI11::CLI11 takeoff_warnings)
+  eval_command.cc
+  info_command.cc
+  synth_command.cc)
+target_link_libraries(takeoff PRIVATE takeoff::core takeoff::io takeoff::synth takeoff::eval CLI11::CLI11 takeoff_warnings)
