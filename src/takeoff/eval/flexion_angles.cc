@@ -1,5 +1,6 @@
 #include "takeoff/eval/flexion_angles.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
