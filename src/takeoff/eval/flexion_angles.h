@@ -3,14 +3,15 @@
 // The four joint-angle families that `takeoff eval` compares (knee, hip,
 // elbow and shoulder flexion, left and right), computed by eval itself from
 // the 17 world keypoints of both files so that truth and result use one
-// definition. The definitions follow body/joint_angles.h (docs/eval.md):
+// definition. They are body/joint_angles.h's JointAnglesDegFromKeypoints
+// (docs/eval.md):
 //   trunk frame: z_t = unit(neck - pelvis); x_t = unit(r_hip - l_hip without
 //     its z_t part) (athlete's right); y_t = z_t x x_t (anterior);
 //   knee / elbow flexion: 180 - inner angle at the joint (0 = straight);
 //   hip / shoulder flexion: angle of the thigh (hip -> knee) / upper arm
 //     (shoulder -> elbow) projected on the sagittal plane, measured from -z_t
 //     towards +y_t (positive forward); hip in (-180, 180], shoulder in (-90, 270].
-// Degenerate keypoints (coincident points) give 0 rather than NaN.
+// Degenerate keypoints (coincident points) never give NaN.
 
 #include <array>
 
