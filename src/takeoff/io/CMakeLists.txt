@@ -1,0 +1,13 @@
+# Sources are listed one by one; bvh.cc (BVH reader) joins this list when it lands.
+takeoff_add_library(io
+  SOURCES
+    analysis_file.cc
+    atomic_file.cc
+    camera_file.cc
+    image_sequence.cc
+    json_cursor.cc
+    names.cc
+    video_probe.cc
+    video_sink.cc
+    video_source.cc
+  PUBLIC_LINK takeoff::core Eigen3::Eigen ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
