@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -31,36 +32,56 @@ std::optional<double> ParabolaInstant(const BodySeries& series, const FootContac
                                       const JumpMetricsOptions& options) {
   const double apex_time = fit.ApexTime();
   std::vector<double> instants;
+  std::optional<double> lowest_instant;  // from the lowest frame above the range, if none in it
+  double lowest_clearance = std::numeric_limits<double>::infinity();
   for (int f = std::max(begin, 0); f <= std::min(end, series.size() - 1); ++f) {
     const FootContact& c = contact.frames[f];
     if (!c.valid) continue;
     const double t = series.samples[f].time_s;
     if (rising ? t >= apex_time : t <= apex_time) continue;
     const double clearance = c.raw_clearance_m;
-    if (clearance < options.liftoff_min_clearance_m ||
-        clearance > options.liftoff_max_clearance_m) {
-      continue;
-    }
+    if (clearance < options.liftoff_min_clearance_m) continue;
     const std::optional<double> instant = fit.TimeAtHeight(fit.PositionAt(t).z() - clearance, rising);
-    if (instant) instants.push_back(*instant);
+    if (!instant) continue;
+    if (clearance <= options.liftoff_max_clearance_m) {
+      instants.push_back(*instant);
+    } else if (clearance < lowest_clearance) {
+      lowest_clearance = clearance;
+      lowest_instant = instant;
+    }
   }
-  if (instants.empty()) return std::nullopt;
+  if (instants.empty()) return lowest_instant;
   return Median(instants);
 }
 
 // Interpolated instant where the raw clearance crosses the lift-off
-// clearance between frames `a` and `b` (a < b; either may be lost).
-double ThresholdInstant(const BodySeries& series, const FootContactSeries& contact, int a, int b,
-                        const JumpMetricsOptions& options) {
-  const double ta = series.samples[a].time_s;
-  const double tb = series.samples[b].time_s;
-  const FootContact& ca = contact.frames[a];
-  const FootContact& cb = contact.frames[b];
-  if (!ca.valid || !cb.valid || ca.raw_clearance_m == cb.raw_clearance_m) return 0.5 * (ta + tb);
-  const double fraction = std::clamp((options.liftoff_min_clearance_m - ca.raw_clearance_m) /
-                                         (cb.raw_clearance_m - ca.raw_clearance_m),
-                                     0.0, 1.0);
-  return ta + fraction * (tb - ta);
+// clearance between the last frame below it and the first frame above it
+// (`rising`), or the reverse, searching frames [begin, end].
+double ThresholdInstant(const BodySeries& series, const FootContactSeries& contact, int begin,
+                        int end, bool rising, const JumpMetricsOptions& options) {
+  const double level = options.liftoff_min_clearance_m;
+  int below = -1, above = -1;
+  for (int f = std::max(begin, 0); f + 1 <= std::min(end, series.size() - 1); ++f) {
+    const FootContact& c0 = contact.frames[f];
+    const FootContact& c1 = contact.frames[f + 1];
+    if (!c0.valid || !c1.valid) continue;
+    const bool crosses = rising ? (c0.raw_clearance_m < level && c1.raw_clearance_m >= level)
+                                : (c0.raw_clearance_m >= level && c1.raw_clearance_m < level);
+    if (crosses) {
+      below = f;
+      above = f + 1;
+      if (!rising) break;  // the first crossing down; for rising keep the last one up
+    }
+  }
+  if (below < 0) {
+    return 0.5 * (series.samples[std::max(begin, 0)].time_s +
+                  series.samples[std::min(end, series.size() - 1)].time_s);
+  }
+  const double c0 = contact.frames[below].raw_clearance_m;
+  const double c1 = contact.frames[above].raw_clearance_m;
+  const double fraction = std::clamp((level - c0) / (c1 - c0), 0.0, 1.0);
+  const double t0 = series.samples[below].time_s;
+  return t0 + fraction * (series.samples[above].time_s - t0);
 }
 
 // Largest horizontal distance between the foot keypoints on the floor.
@@ -169,11 +190,13 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
         landing_instant ? InstantMethod::kFlightParabola : InstantMethod::kThresholdCrossing;
     const int lower = std::max(a - search, previous_landing + 1);
     double takeoff_time =
-        takeoff_instant ? *takeoff_instant : ThresholdInstant(series, contact, a, a + 1, options);
+        takeoff_instant ? *takeoff_instant
+                        : ThresholdInstant(series, contact, a - search, fit_frames.front(), true, options);
     takeoff_time = std::clamp(takeoff_time, series.samples[std::max(lower, 0)].time_s,
                               series.samples[fit_frames.front()].time_s);
     double landing_time =
-        landing_instant ? *landing_instant : ThresholdInstant(series, contact, b - 1, b, options);
+        landing_instant ? *landing_instant
+                        : ThresholdInstant(series, contact, fit_frames.back(), b + search, false, options);
     landing_time = std::clamp(landing_time, series.samples[fit_frames.back()].time_s,
                               series.samples[std::min(b + search, num_frames - 1)].time_s);
     jump.takeoff_time_s = takeoff_time;

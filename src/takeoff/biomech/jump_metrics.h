@@ -42,7 +42,7 @@ struct JumpMetricsOptions {
   double min_flight_time_s = 0.1;       // shorter flights are not jumps (noise); >= 0
   int min_flight_frames = 3;            // valid airborne frames needed for the fit; >= 2
   double liftoff_min_clearance_m = 0.025;  // foot clearance that proves a foot is off; > 0
-  double liftoff_max_clearance_m = 0.25;   // beyond it the feet no longer move with the COM
+  double liftoff_max_clearance_m = 0.15;   // beyond it the feet no longer move with the COM
   int instant_search_frames = 3;        // frames searched either side of the contact edge; >= 1
   void Check() const;                   // throws InvalidOptions naming the field
 };

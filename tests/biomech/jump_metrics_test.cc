@@ -1,0 +1,275 @@
+#include "takeoff/biomech/jump_metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "takeoff/biomech/analysis.h"
+#include "takeoff/core/error.h"
+#include "tests/biomech/synthetic_jump.h"
+
+namespace takeoff {
+namespace {
+
+using testing::MakeSyntheticSeries;
+using testing::SyntheticJumpSpec;
+using testing::SyntheticSeriesSpec;
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+double AngleOf(const Eigen::Vector3d& v) { return std::atan2(v.z(), v.head<2>().norm()); }
+
+// Runs the whole analysis with default options.
+JumpAnalysis Analyze(const BodySeries& series) { return AnalyzeJumps(series, {}); }
+
+TEST(MeasureJumps, RecoversTheExactTakeoffWithoutNoise) {
+  const auto synthetic = MakeSyntheticSeries({});
+  const JumpAnalysis analysis = Analyze(synthetic.series);
+  ASSERT_EQ(analysis.jumps.size(), 1u) << analysis.message;
+  const JumpMetrics& jump = analysis.jumps[0];
+  const auto& truth = synthetic.truth[0];
+  const double frame_s = 1.0 / synthetic.series.fps;
+  EXPECT_EQ(jump.takeoff_frame, truth.takeoff_frame);
+  EXPECT_EQ(jump.landing_frame, truth.landing_frame);
+  EXPECT_NEAR(jump.takeoff_time_s, truth.takeoff_time_s, 0.02 * frame_s);
+  EXPECT_NEAR(jump.landing_time_s, truth.landing_time_s, 0.02 * frame_s);
+  EXPECT_NEAR(jump.flight_time_s, truth.flight_time_s, 0.04 * frame_s);
+  EXPECT_LT((jump.takeoff_velocity_mps - truth.takeoff_velocity_mps).norm(), 1e-3);
+  EXPECT_NEAR(jump.takeoff_speed_mps, truth.takeoff_velocity_mps.norm(), 1e-3);
+  EXPECT_NEAR(jump.takeoff_angle_rad * kRadToDeg, AngleOf(truth.takeoff_velocity_mps) * kRadToDeg,
+              0.1);
+  EXPECT_NEAR(jump.height_m, truth.height_m, 1e-3);
+  EXPECT_NEAR(jump.height_from_flight_time_m, kStandardGravityMps2 * std::pow(truth.flight_time_s, 2) / 8,
+              1e-3);
+  EXPECT_NEAR(jump.com_peak_height_m, truth.com_peak_height_m, 1e-3);
+  EXPECT_NEAR(jump.distance_m, truth.distance_m, 1e-3);
+  EXPECT_NEAR(jump.takeoff_com_in_world.z(), truth.takeoff_com_height_m, 1e-3);
+  EXPECT_NEAR(jump.landing_com_in_world.z(), truth.landing_com_height_m, 1e-3);
+  EXPECT_NEAR(jump.base_of_support_at_takeoff_m, truth.base_of_support_m, 1e-9);
+  EXPECT_NEAR(jump.somersault_rad, 0.0, 1e-6);
+  EXPECT_NEAR(jump.twist_rad, 0.0, 1e-6);
+  EXPECT_FALSE(jump.rests_on_lost_frames);
+  EXPECT_EQ(jump.takeoff_method, InstantMethod::kFlightParabola);
+  EXPECT_EQ(jump.landing_method, InstantMethod::kFlightParabola);
+}
+
+TEST(MeasureJumps, RecoversRandomTakeoffsWithoutNoise) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double fps_choices[] = {30.0, 50.0, 60.0, 120.0};
+  double worst_instant_frames = 0.0;
+  for (int trial = 0; trial < 60; ++trial) {
+    SyntheticSeriesSpec spec;
+    spec.fps = fps_choices[trial % 4];
+    spec.facing_yaw_rad = 2 * std::numbers::pi * uniform(rng);
+    SyntheticJumpSpec jump;
+    jump.stand_before_s = 0.5 + 0.3 * uniform(rng);  // random sub-frame phase
+    const double speed = 2.5 + 2.0 * uniform(rng);
+    const double angle = (35.0 + 50.0 * uniform(rng)) / kRadToDeg;
+    const double heading = 2 * std::numbers::pi * uniform(rng);
+    jump.takeoff_velocity_mps = Eigen::Vector3d(speed * std::cos(angle) * std::cos(heading),
+                                                speed * std::cos(angle) * std::sin(heading),
+                                                speed * std::sin(angle));
+    jump.push_s = 0.3;
+    // Odd trials draw the legs up in flight (landing lower than take-off).
+    const bool legs_move = trial % 2 == 1;
+    jump.landing_shortening_m = legs_move ? 0.15 * uniform(rng) : 0.0;
+    spec.jumps = {jump};
+    const auto synthetic = MakeSyntheticSeries(spec);
+    const JumpAnalysis analysis = Analyze(synthetic.series);
+    ASSERT_EQ(analysis.jumps.size(), 1u) << "trial " << trial << ": " << analysis.message;
+    const JumpMetrics& m = analysis.jumps[0];
+    const auto& truth = synthetic.truth[0];
+    const double frame_s = 1.0 / spec.fps;
+    ASSERT_NEAR(m.takeoff_time_s, truth.takeoff_time_s, 0.05 * frame_s) << "trial " << trial;
+    // The legs are still being drawn up just before touch-down, which the
+    // rigid-feet assumption of the landing instant does not model.
+    ASSERT_NEAR(m.landing_time_s, truth.landing_time_s, legs_move ? 0.003 : 0.05 * frame_s)
+        << "trial " << trial << " fps " << spec.fps << " v " << jump.takeoff_velocity_mps.transpose()
+        << " shortening " << jump.landing_shortening_m << " method "
+        << static_cast<int>(m.landing_method) << " landing frame " << m.landing_frame << " truth "
+        << truth.landing_frame << " yaw " << spec.facing_yaw_rad;
+    // Frames are exact unless the instant lies within the time tolerance of a frame.
+    auto near_frame = [&](double t) {
+      return std::abs(t * spec.fps - std::round(t * spec.fps)) < 0.05;
+    };
+    if (!near_frame(truth.takeoff_time_s)) {
+      ASSERT_EQ(m.takeoff_frame, truth.takeoff_frame) << "trial " << trial;
+    }
+    if (!near_frame(truth.landing_time_s)) {
+      ASSERT_EQ(m.landing_frame, truth.landing_frame) << "trial " << trial;
+    }
+    worst_instant_frames = std::max({worst_instant_frames,
+                                     std::abs(m.takeoff_time_s - truth.takeoff_time_s) * spec.fps,
+                                     std::abs(m.landing_time_s - truth.landing_time_s) * spec.fps});
+    ASSERT_LT((m.takeoff_velocity_mps - truth.takeoff_velocity_mps).norm(), 2e-3) << trial;
+    ASSERT_NEAR(m.takeoff_angle_rad * kRadToDeg, angle * kRadToDeg, 0.1) << trial;
+    ASSERT_NEAR(m.height_m, truth.height_m, 1e-3) << trial;
+    ASSERT_NEAR(m.distance_m, truth.distance_m, legs_move ? 0.01 : 1e-3) << trial;
+    ASSERT_NEAR(m.landing_com_in_world.z(), truth.landing_com_height_m, legs_move ? 0.005 : 1e-3)
+        << trial;
+  }
+  std::printf("worst instant error without noise: %.4f frames\n", worst_instant_frames);
+}
+
+TEST(MeasureJumps, StaysWithinToleranceWithNoise) {
+  for (const double noise_m : {0.005, 0.01}) {
+    double worst_instant_frames = 0.0, worst_speed = 0.0, worst_angle_deg = 0.0,
+           worst_height = 0.0, worst_distance = 0.0;
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+      SyntheticSeriesSpec spec;
+      spec.noise_m = noise_m;
+      spec.seed = seed;
+      spec.jumps[0].stand_before_s = 0.5 + 0.013 * seed;
+      const auto synthetic = MakeSyntheticSeries(spec);
+      const JumpAnalysis analysis = Analyze(synthetic.series);
+      ASSERT_EQ(analysis.jumps.size(), 1u) << "seed " << seed << ": " << analysis.message;
+      const JumpMetrics& m = analysis.jumps[0];
+      const auto& truth = synthetic.truth[0];
+      worst_instant_frames = std::max(
+          {worst_instant_frames, std::abs(m.takeoff_time_s - truth.takeoff_time_s) * spec.fps,
+           std::abs(m.landing_time_s - truth.landing_time_s) * spec.fps});
+      worst_speed = std::max(worst_speed, (m.takeoff_velocity_mps - truth.takeoff_velocity_mps).norm());
+      worst_angle_deg = std::max(worst_angle_deg,
+                                 std::abs(m.takeoff_angle_rad - AngleOf(truth.takeoff_velocity_mps)) * kRadToDeg);
+      worst_height = std::max(worst_height, std::abs(m.height_m - truth.height_m));
+      worst_distance = std::max(worst_distance, std::abs(m.distance_m - truth.distance_m));
+      ASSERT_LE(std::abs(m.takeoff_frame - truth.takeoff_frame), 1);
+      ASSERT_LE(std::abs(m.landing_frame - truth.landing_frame), 1);
+    }
+    // Stated tolerances (docs/biomechanics.md) at 60 fps.
+    const double scale = noise_m / 0.01;
+    EXPECT_LT(worst_instant_frames, 0.5) << "noise " << noise_m;
+    EXPECT_LT(worst_speed, 0.15 * scale + 0.02) << "noise " << noise_m;
+    EXPECT_LT(worst_angle_deg, 2.0 * scale + 0.2) << "noise " << noise_m;
+    EXPECT_LT(worst_height, 0.02 * scale + 0.002) << "noise " << noise_m;
+    EXPECT_LT(worst_distance, 0.03 * scale + 0.003) << "noise " << noise_m;
+    std::printf("noise %.3f m: worst instant %.3f frames, speed %.4f m/s, angle %.3f deg, "
+                "height %.4f m, distance %.4f m\n",
+                noise_m, worst_instant_frames, worst_speed, worst_angle_deg, worst_height,
+                worst_distance);
+  }
+}
+
+TEST(MeasureJumps, TwoJumpsGiveTwoEntries) {
+  SyntheticSeriesSpec spec;
+  SyntheticJumpSpec second;
+  second.takeoff_velocity_mps = Eigen::Vector3d(-0.5, 1.2, 3.2);
+  spec.jumps.push_back(second);
+  const auto synthetic = MakeSyntheticSeries(spec);
+  const JumpAnalysis analysis = Analyze(synthetic.series);
+  ASSERT_EQ(analysis.jumps.size(), 2u) << analysis.message;
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_EQ(analysis.jumps[j].takeoff_frame, synthetic.truth[j].takeoff_frame);
+    EXPECT_EQ(analysis.jumps[j].landing_frame, synthetic.truth[j].landing_frame);
+    EXPECT_LT((analysis.jumps[j].takeoff_velocity_mps - synthetic.truth[j].takeoff_velocity_mps).norm(),
+              1e-3);
+  }
+  EXPECT_LT(analysis.jumps[0].end_frame, analysis.jumps[1].start_frame);
+}
+
+TEST(MeasureJumps, FlagsAndSkipsLostFramesInFlight) {
+  const auto synthetic = MakeSyntheticSeries({});
+  BodySeries series = synthetic.series;
+  const auto& truth = synthetic.truth[0];
+  const int mid = (truth.takeoff_frame + truth.landing_frame) / 2;
+  for (int f = mid - 3; f <= mid + 2; ++f) testing::LoseFrame(&series, f);
+  const JumpAnalysis analysis = Analyze(series);
+  ASSERT_EQ(analysis.jumps.size(), 1u) << analysis.message;
+  const JumpMetrics& m = analysis.jumps[0];
+  EXPECT_TRUE(m.rests_on_lost_frames);
+  EXPECT_EQ(m.num_lost_flight_frames, 6);
+  EXPECT_EQ(m.takeoff_frame, truth.takeoff_frame);
+  EXPECT_EQ(m.landing_frame, truth.landing_frame);
+  EXPECT_LT((m.takeoff_velocity_mps - truth.takeoff_velocity_mps).norm(), 1e-3);
+  EXPECT_NEAR(m.height_m, truth.height_m, 1e-3);
+  for (int f = mid - 3; f <= mid + 2; ++f) {
+    EXPECT_EQ(analysis.phases.phases[f], Phase::kOther) << f;
+  }
+}
+
+TEST(MeasureJumps, ANoisyFrameIsNotAJump) {
+  // One frame with the feet 10 cm up while standing still.
+  auto synthetic = MakeSyntheticSeries({});
+  BodySeries& series = synthetic.series;
+  for (const int k : {3, 4, 7, 8}) series.samples[10].keypoints_in_world[k].z() += 0.10;
+  const JumpAnalysis analysis = Analyze(series);
+  ASSERT_EQ(analysis.jumps.size(), 1u);
+  EXPECT_EQ(analysis.jumps[0].takeoff_frame, synthetic.truth[0].takeoff_frame);
+}
+
+TEST(MeasureJumps, MeasuresABackwardSomersault) {
+  for (const bool provided : {false, true}) {
+    SyntheticSeriesSpec spec;
+    spec.provide_orientation = provided;
+    spec.noise_m = 0.005;
+    spec.jumps[0].takeoff_velocity_mps = Eigen::Vector3d(-0.3, 0.2, 4.2);
+    spec.jumps[0].push_s = 0.3;
+    spec.jumps[0].somersault_rad = 2 * std::numbers::pi;
+    const auto synthetic = MakeSyntheticSeries(spec);
+    const JumpAnalysis analysis = Analyze(synthetic.series);
+    ASSERT_EQ(analysis.jumps.size(), 1u) << analysis.message;
+    EXPECT_NEAR(analysis.jumps[0].somersault_rad * kRadToDeg, 360.0, 5.0);
+    EXPECT_NEAR(analysis.jumps[0].twist_rad * kRadToDeg, 0.0, 5.0);
+  }
+  SyntheticSeriesSpec forward;
+  forward.jumps[0].takeoff_velocity_mps = Eigen::Vector3d(0.5, 0.0, 4.2);
+  forward.jumps[0].push_s = 0.3;
+  forward.jumps[0].somersault_rad = -2 * std::numbers::pi;
+  const JumpAnalysis analysis = Analyze(MakeSyntheticSeries(forward).series);
+  ASSERT_EQ(analysis.jumps.size(), 1u);
+  EXPECT_NEAR(analysis.jumps[0].somersault_rad * kRadToDeg, -360.0, 5.0);
+}
+
+TEST(MeasureJumps, MeasuresTwistsWithTheirSign) {
+  for (const double sign : {1.0, -1.0}) {
+    SyntheticSeriesSpec spec;
+    spec.noise_m = 0.005;
+    spec.jumps[0].takeoff_velocity_mps = Eigen::Vector3d(0.0, 0.0, 3.5);
+    spec.jumps[0].twist_rad = sign * 2 * std::numbers::pi;
+    const JumpAnalysis analysis = Analyze(MakeSyntheticSeries(spec).series);
+    ASSERT_EQ(analysis.jumps.size(), 1u);
+    EXPECT_NEAR(analysis.jumps[0].twist_rad * kRadToDeg, sign * 360.0, 5.0);
+    EXPECT_NEAR(analysis.jumps[0].somersault_rad * kRadToDeg, 0.0, 5.0);
+  }
+}
+
+TEST(MeasureJumps, SeparatesSomersaultAndTwistOfATwistingSalto) {
+  SyntheticSeriesSpec spec;
+  spec.provide_orientation = true;
+  spec.jumps[0].takeoff_velocity_mps = Eigen::Vector3d(0.0, -0.3, 4.5);
+  spec.jumps[0].push_s = 0.3;
+  spec.jumps[0].somersault_rad = 2 * std::numbers::pi;
+  spec.jumps[0].twist_rad = 2 * std::numbers::pi;
+  const JumpAnalysis analysis = Analyze(MakeSyntheticSeries(spec).series);
+  ASSERT_EQ(analysis.jumps.size(), 1u);
+  EXPECT_NEAR(analysis.jumps[0].somersault_rad * kRadToDeg, 360.0, 5.0);
+  EXPECT_NEAR(analysis.jumps[0].twist_rad * kRadToDeg, 360.0, 5.0);
+}
+
+TEST(MeasureJumps, MeasuresTheSplitOfASplitLeap) {
+  SyntheticSeriesSpec spec;
+  spec.fps = 120.0;
+  spec.jumps[0].split_rad = 170.0 / kRadToDeg;
+  const JumpAnalysis analysis = Analyze(MakeSyntheticSeries(spec).series);
+  ASSERT_EQ(analysis.jumps.size(), 1u);
+  EXPECT_NEAR(analysis.jumps[0].max_split_rad * kRadToDeg, 170.0, 1.0);
+}
+
+TEST(MeasureJumps, RejectsBadOptions) {
+  JumpMetricsOptions options;
+  options.min_flight_frames = 1;
+  EXPECT_THROW(options.Check(), InvalidOptions);
+  options = {};
+  options.liftoff_max_clearance_m = options.liftoff_min_clearance_m;
+  EXPECT_THROW(options.Check(), InvalidOptions);
+  const BodySeries empty;
+  EXPECT_THROW(MeasureJumps(MakeSyntheticSeries({}).series, FootContactSeries{}, {}),
+               InvalidOptions);
+  EXPECT_NO_THROW(AnalyzeJumps(empty, {}));
+}
+
+}  // namespace
+}  // namespace takeoff
