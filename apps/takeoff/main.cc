@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
 
   std::vector<takeoff::app::Subcommand> commands;
   commands.push_back(takeoff::app::AddInfoCommand(app, global));
+  commands.push_back(takeoff::app::AddSynthCommand(app, global));
   commands.push_back(takeoff::app::AddEvalCommand(app, global));
 
   try {

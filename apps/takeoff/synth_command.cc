@@ -1,0 +1,90 @@
+// `takeoff synth`: renders a synthetic clip with exact ground truth.
+
+#include <cstdio>
+#include <string>
+
+#include "commands.h"
+#include "takeoff/core/error.h"
+#include "takeoff/io/names.h"
+#include "takeoff/synth/clip.h"
+
+namespace takeoff::app {
+namespace {
+
+struct SynthFlags {
+  std::string skill;
+  uint32_t seed = 1;
+  std::string out;
+  std::string size = "320x240";
+  double fps = 30.0;
+  double athlete_height = 0.0;
+  std::string sex;
+  std::string view = "side";
+  int blur_samples = 3;
+  bool no_masks = false;
+};
+
+// Parses WIDTHxHEIGHT.
+void ParseSize(const std::string& text, int* width, int* height) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) {
+    throw UsageError("--size: expected WIDTHxHEIGHT such as 320x240, got '" + text + "'");
+  }
+  *width = w;
+  *height = h;
+}
+
+int RunSynth(const SynthFlags& flags, const GlobalFlags& global) {
+  synth::ClipOptions options;
+  const auto skill = io::ParseSkill(flags.skill);
+  if (!skill || *skill == io::Skill::kUnknown) {
+    throw UsageError("--skill: unknown skill '" + flags.skill +
+                     "' (one of straight_jump, tuck_jump, pike_jump, straddle_jump, split_leap, "
+                     "standing_long_jump, back_tuck_salto, flic_flac, twisting_salto)");
+  }
+  options.skill = *skill;
+  options.seed = flags.seed;
+  ParseSize(flags.size, &options.width, &options.height);
+  options.fps = flags.fps;
+  if (flags.athlete_height != 0.0) options.athlete_height_m = flags.athlete_height;
+  if (!flags.sex.empty()) {
+    const auto sex = io::ParseSex(flags.sex);
+    if (!sex) throw UsageError("--sex: expected female or male, got '" + flags.sex + "'");
+    options.sex = *sex;
+  }
+  const auto view = synth::ParseView(flags.view);
+  if (!view) throw UsageError("--view: expected side, oblique or front, got '" + flags.view + "'");
+  options.view = *view;
+  options.blur_samples = flags.blur_samples;
+  options.write_masks = !flags.no_masks;
+  const synth::ClipSummary summary = synth::WriteClip(options, flags.out);
+  if (!global.quiet) {
+    std::fprintf(stderr, "%s (%.1f s of video, rendered at %.0f fps)\n", summary.message.c_str(),
+                 summary.duration_s, summary.frames / std::max(summary.render_seconds, 1e-9));
+  }
+  return 0;
+}
+
+}  // namespace
+
+Subcommand AddSynthCommand(CLI::App& parent, const GlobalFlags& global) {
+  auto flags = std::make_shared<SynthFlags>();
+  CLI::App* app = parent.add_subcommand(
+      "synth", "Render a synthetic clip with exact ground truth (clip.mp4, camera.json, truth.json, masks/)");
+  app->add_option("--skill", flags->skill, "Skill to perform (formats.md vocabulary)")->required();
+  app->add_option("--seed", flags->seed, "Random seed: the same seed gives the same clip");
+  app->add_option("--out", flags->out, "Output folder")->required();
+  app->add_option("--size", flags->size, "Image size WIDTHxHEIGHT (default 320x240)");
+  app->add_option("--fps", flags->fps, "Frame rate (default 30)");
+  app->add_option("--athlete-height", flags->athlete_height,
+                  "Stature in metres (default: drawn from the seed, 1.20-1.95)")
+      ->check(CLI::PositiveNumber);
+  app->add_option("--sex", flags->sex, "female or male (default: drawn from the seed)");
+  app->add_option("--view", flags->view, "side, oblique or front (default side)");
+  app->add_option("--blur-samples", flags->blur_samples, "Sub-frames per frame for motion blur (default 3)");
+  app->add_flag("--no-masks", flags->no_masks, "Do not write masks/");
+  return {app, [flags, &global] { return RunSynth(*flags, global); }};
+}
+
+}  // namespace takeoff::app

@@ -1,0 +1,3 @@
+takeoff_add_library(synth
+  SOURCES raster.cc skill_motion.cc body_mesh.cc clip.cc
+  PUBLIC_LINK takeoff::io takeoff::body ${OpenCV_LIBS})
