@@ -1,8 +1,8 @@
-# Sources are listed one by one; bvh.cc (BVH reader) joins this list when it lands.
 takeoff_add_library(io
   SOURCES
     analysis_file.cc
     atomic_file.cc
+    bvh.cc
     camera_file.cc
     image_sequence.cc
     json_cursor.cc
