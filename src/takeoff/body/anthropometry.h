@@ -75,8 +75,8 @@ struct DimensionPrior {
   BodyDimensions mean;    // metres
   BodyDimensions spread;  // standard deviation, metres
 };
-// mean = DefaultDimensions(athlete); spread = 4% of each length (2% for the
-// head, 10% for the shoulder drop's magnitude), docs/body_model.md.
+// mean = DefaultDimensions(athlete); spread = 4% of each dimension, 2% for
+// the head, 1% of stature for the shoulder drop (docs/body_model.md).
 DimensionPrior DefaultDimensionPrior(const Athlete& athlete);
 
 // Inertial parameters of one segment as fractions (sex-specific, our

@@ -251,8 +251,8 @@ struct SegmentGeometry {
   Eigen::Vector3d joint_in_parent = Eigen::Vector3d::Zero();  // this segment's origin in the parent frame
   Eigen::Vector3d spine_start = Eigen::Vector3d::Zero();      // proximal end of the spine
   Eigen::Vector3d spine_end = Eigen::Vector3d::Zero();        // distal end of the spine
-  Eigen::Vector3d width_axis = Eigen::Vector3d::UnitX();      // unit, across the spine (breadth)
-  Eigen::Vector3d depth_axis = Eigen::Vector3d::UnitY();      // unit, across the spine and width
+  Eigen::Vector3d width_axis = Eigen::Vector3d::UnitX();      // unit, perpendicular to the spine (breadth)
+  Eigen::Vector3d depth_axis = Eigen::Vector3d::UnitY();      // unit, perpendicular to spine and width
 };
 
 // The skeleton's rigid geometry for a set of dimensions. Immutable after
