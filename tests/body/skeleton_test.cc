@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 
 namespace takeoff {
@@ -50,6 +53,24 @@ TEST(DofTable, LeftAndRightMirror) {
     EXPECT_EQ(kDofTable[i].max, kDofTable[j].max) << name;
     EXPECT_EQ(kDofTable[i].equilibrium, kDofTable[j].equilibrium) << name;
     EXPECT_EQ(kDofTable[i].spread, kDofTable[j].spread) << name;
+  }
+}
+
+TEST(DofTable, MatchesDocsBodyModel) {
+  std::ifstream file(TAKEOFF_SOURCE_DIR "/docs/body_model.md");
+  ASSERT_TRUE(file.good());
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string doc = text.str();
+  const char* axis_names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  auto deg = [](double radians) { return std::to_string(std::lround(RadToDeg(radians))); };
+  for (int i = 0; i < kNumJointDofs; ++i) {
+    const DofInfo& d = kDofTable[i];
+    const std::string row = "| " + std::to_string(i) + " | " + std::string(d.name) + " | " +
+                            std::string(GetSegmentInfo(d.segment).name) + " | " +
+                            axis_names[static_cast<int>(d.axis)] + " | " + deg(d.min) + " | " +
+                            deg(d.max) + " | " + deg(d.equilibrium) + " | " + deg(d.spread) + " |";
+    EXPECT_NE(doc.find(row), std::string::npos) << "docs/body_model.md lacks the row\n" << row;
   }
 }
 
