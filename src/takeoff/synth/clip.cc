@@ -374,14 +374,19 @@ ClipSummary WriteClip(const ClipOptions& options, const std::string& out_dir) {
     case View::kFront: yaw = M_PI; break;
   }
   parameters.facing += yaw;
-  const double vfov = 2 * std::atan(0.5 * options.height / intrinsics.fy);
-  const double needed = athlete.stature * 1.6 + 0.4;  // standing athlete, jump and margin
-  const double distance = std::max(3.0, (needed / 2) / std::tan(vfov / 2) + 0.5) * Uniform(&rng, 1.0, 1.2);
-  parameters.start_xy = Eigen::Vector2d(0, distance);
-  SkillMotion draft(parameters, skeleton, masses);
+  // Distance: the standing athlete, the jump's height and its whole travel in view.
+  parameters.start_xy = Eigen::Vector2d(0, 5);
+  const SkillMotion draft(parameters, skeleton, masses);
   const Eigen::Vector2d travel = draft.PoseAt(draft.duration()).root_position.head<2>() -
                                  draft.PoseAt(0).root_position.head<2>();
-  parameters.start_xy -= 0.5 * travel;
+  const double vfov = 2 * std::atan(0.5 * options.height / intrinsics.fy);
+  const double needed_up = athlete.stature * 1.6 + 0.4;
+  const double needed_across = std::abs(travel.x()) + 2 * 0.45 * athlete.stature;
+  const double distance =
+      std::max({3.0, (needed_up / 2) / std::tan(vfov / 2) + 0.5,
+                (needed_across / 2) / std::tan(hfov / 2) + std::abs(travel.y()) / 2}) *
+      Uniform(&rng, 1.0, 1.2);
+  parameters.start_xy = Eigen::Vector2d(0, distance) - 0.5 * travel;
   const SkillMotion motion(parameters, skeleton, masses);
 
   const Room room = SampleRoom(&rng, distance);

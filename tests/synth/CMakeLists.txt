@@ -1,0 +1,3 @@
+takeoff_add_test(synth_test
+  SOURCES skill_motion_test.cc clip_test.cc
+  LINK takeoff::synth)
