@@ -195,6 +195,19 @@ TEST(AnalysisFile, WriterRefusesNanAndLeavesNoFile) {
   EXPECT_TRUE(dir.Entries().empty());
 }
 
+TEST(AnalysisFile, ReadsFuzzSeeds) {
+  const std::string corpus = std::string(TAKEOFF_SOURCE_DIR) + "/fuzz/corpus/analysis/";
+  EXPECT_EQ(ReadAnalysisFile(corpus + "valid.json").frames.size(), 3u);
+  EXPECT_EQ(ReadAnalysisFile(corpus + "truth.json").format, AnalysisFormat::kTruth);
+  try {
+    ReadAnalysisFile(corpus + "short_keypoints.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              corpus + "short_keypoints.json: .frames[1].keypoints_2d must be 17 pairs, got 16");
+  }
+}
+
 TEST(AnalysisFile, NullablesMayBeAbsent) {
   const std::string text = Edited("\"keypoints_2d\":null,\"keypoints_3d\":null,\"com\":null,"
                                   "\"principal_axis\":null,",
