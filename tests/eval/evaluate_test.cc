@@ -38,7 +38,7 @@ TEST(Evaluate, TruthAgainstItselfGivesZeroErrorsAndPerfectSkill) {
   EXPECT_EQ(*s.error_2d_px, 0.0);
   EXPECT_EQ(*s.pck, 1.0);
   EXPECT_EQ(*s.mpjpe_mm, 0.0);
-  EXPECT_NEAR(*s.pa_mpjpe_mm, 0.0, 1e-6);
+  EXPECT_EQ(*s.pa_mpjpe_mm, 0.0);
   EXPECT_EQ(*s.com_error_mm, 0.0);
   EXPECT_EQ(*s.knee_rmse_deg, 0.0);
   EXPECT_EQ(*s.hip_rmse_deg, 0.0);

@@ -38,7 +38,7 @@ EvalReport EvaluateFiles(const std::string& truth_path, const std::string& resul
   const io::AnalysisFile truth = ReadTruthFile(truth_path);
   const io::AnalysisFile result = io::ReadAnalysisFile(result_path);
   std::vector<ClipEval> clips;
-  clips.push_back(EvaluateClip(truth, result, options, fs::path(result_path).filename().string()));
+  clips.push_back(EvaluateClip(truth, result, options, result_path));
   return Aggregate(std::move(clips));
 }
 

@@ -126,11 +126,13 @@ void EvaluateFrames(const io::AnalysisFile& truth, const io::AnalysisFile& resul
     }
     mpjpe.Add(1000.0 * sum_root / kNumKeypoints);
 
-    const std::vector<Eigen::Vector3d> source(r3.begin(), r3.end());
-    const std::vector<Eigen::Vector3d> target(t3.begin(), t3.end());
-    const Similarity3d truth_from_result = AlignSimilarity(source, target);
-    double sum_pa = 0.0;
-    for (int i = 0; i < kNumKeypoints; ++i) sum_pa += (truth_from_result * r3[i] - t3[i]).norm();
+    double sum_pa = 0.0;  // identical keypoints: exactly 0, without round-off of the SVD
+    if (r3 != t3) {
+      const std::vector<Eigen::Vector3d> source(r3.begin(), r3.end());
+      const std::vector<Eigen::Vector3d> target(t3.begin(), t3.end());
+      const Similarity3d truth_from_result = AlignSimilarity(source, target);
+      for (int i = 0; i < kNumKeypoints; ++i) sum_pa += (truth_from_result * r3[i] - t3[i]).norm();
+    }
     pa_mpjpe.Add(1000.0 * sum_pa / kNumKeypoints);
 
     if (t.com && r->com) com.Add(1000.0 * (*r->com - *t.com).norm());
