@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "takeoff/core/check.h"
 #include "takeoff/core/error.h"
@@ -49,7 +50,7 @@ CloneBody::CloneBody(const Skeleton& skeleton,
       for (int sector = 0; sector < kNumSectors; ++sector) {
         SurfacePoint& p = mutable_point(segment, GridIndex(ring, sector));
         p.d = d;
-        p.theta = 2.0 * M_PI * sector / kNumSectors;
+        p.theta = 2.0 * std::numbers::pi * sector / kNumSectors;
         p.r = SuperellipseRadius(half_width, half_depth, shape.exponent, p.theta);
         p.a_r = options_.initial_radius_accuracy;
         p.a_hsi = options_.initial_colour_accuracy;
@@ -90,11 +91,11 @@ void CloneBody::ObserveColour(Segment segment, int index, const Eigen::Vector3d&
   const double w_old = p.a_hsi / (p.a_hsi + accuracy);
   const double w_new = 1.0 - w_old;
   // Hue is a fraction of a turn: average on the circle.
-  const double a_old = 2.0 * M_PI * p.hsi[0];
-  const double a_new = 2.0 * M_PI * hsi[0];
+  const double a_old = 2.0 * std::numbers::pi * p.hsi[0];
+  const double a_new = 2.0 * std::numbers::pi * hsi[0];
   const double x = w_old * std::cos(a_old) + w_new * std::cos(a_new);
   const double y = w_old * std::sin(a_old) + w_new * std::sin(a_new);
-  double hue = std::atan2(y, x) / (2.0 * M_PI);
+  double hue = std::atan2(y, x) / (2.0 * std::numbers::pi);
   if (hue < 0) hue += 1.0;
   p.hsi[0] = hue;
   p.hsi[1] = w_old * p.hsi[1] + w_new * hsi[1];

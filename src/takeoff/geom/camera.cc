@@ -1,6 +1,7 @@
 #include "takeoff/geom/camera.h"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "takeoff/core/error.h"
@@ -23,7 +24,7 @@ void CameraIntrinsics::Check() const {
 
 void CameraPose::Check() const {
   CheckOption(std::isfinite(height) && height > 0, "height", height, "height > 0");
-  CheckOption(std::isfinite(pitch) && std::abs(pitch) < 0.5 * M_PI, "pitch", pitch,
+  CheckOption(std::isfinite(pitch) && std::abs(pitch) < 0.5 * std::numbers::pi, "pitch", pitch,
               "|pitch| < pi/2");
   CheckOption(std::isfinite(roll), "roll", roll, "roll finite");
 }
@@ -42,7 +43,7 @@ CameraPose CameraPoseFromWorldFromCamera(const Rigid3d& world_from_camera) {
   const Eigen::Matrix3d r = world_from_camera.rotation.toRotationMatrix();
   CameraPose pose;
   pose.height = world_from_camera.translation.z();
-  // Optical axis (camera z) in the world is (0, cos pitch, sin pitch) * cos roll-free.
+  // The optical axis (camera z) in the world is (0, cos pitch, sin pitch).
   pose.pitch = std::atan2(r(2, 2), r(1, 2));
   // Rx(pitch) leaves the world x row alone: x row of R0 Rz(roll) is (cos, -sin, 0).
   pose.roll = std::atan2(-r(0, 1), r(0, 0));
