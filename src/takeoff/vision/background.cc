@@ -1,0 +1,293 @@
+#include "takeoff/vision/background.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "takeoff/core/error.h"
+#include "takeoff/core/parallel_for.h"
+
+namespace takeoff::vision {
+namespace {
+
+constexpr float kMadToSigma = 1.4826f;  // MAD of a normal distribution -> its std-dev
+
+std::string SizeText(const cv::Size& size) {
+  return std::to_string(size.width) + "x" + std::to_string(size.height);
+}
+
+// Median of the first n values (reorders them).
+float MedianOf(float* values, int n) {
+  float* mid = values + n / 2;
+  std::nth_element(values, mid, values + n);
+  return *mid;
+}
+
+}  // namespace
+
+BackgroundModel::BackgroundModel(cv::Mat mean, cv::Mat sigma)
+    : mean_(std::move(mean)), sigma_(std::move(sigma)) {
+  if (mean_.type() != CV_32FC3 || sigma_.type() != CV_32FC3 || mean_.size() != sigma_.size()) {
+    throw UsageError("BackgroundModel: mean and sigma must be CV_32FC3 images of one size");
+  }
+}
+
+BackgroundModel BackgroundModel::FromImage(const cv::Mat& bgr, float sigma) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) {
+    throw InputError("background image must be a non-empty 8-bit colour image");
+  }
+  CheckOption(sigma > 0.0f, "sigma", sigma, "sigma > 0");
+  cv::Mat mean;
+  bgr.convertTo(mean, CV_32FC3);
+  return BackgroundModel(mean, cv::Mat(bgr.size(), CV_32FC3, cv::Scalar::all(sigma)));
+}
+
+void BackgroundModel::Update(const cv::Mat& bgr, const cv::Mat& foreground, float rate) {
+  if (empty()) throw UsageError("BackgroundModel::Update: the model is empty");
+  if (bgr.size() != size() || bgr.type() != CV_8UC3 || foreground.size() != size() ||
+      foreground.type() != CV_8UC1) {
+    throw InputError("background update: frame " + SizeText(bgr.size()) + " and mask " +
+                     SizeText(foreground.size()) + " must match the background's " +
+                     SizeText(size()));
+  }
+  CheckOption(rate >= 0.0f && rate <= 1.0f, "rate", rate, "0 <= rate <= 1");
+  for (int y = 0; y < bgr.rows; ++y) {
+    const uint8_t* in = bgr.ptr<uint8_t>(y);
+    const uint8_t* fg = foreground.ptr<uint8_t>(y);
+    float* mean = mean_.ptr<float>(y);
+    float* sigma = sigma_.ptr<float>(y);
+    for (int x = 0; x < bgr.cols; ++x) {
+      if (fg[x] != 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        const int i = 3 * x + c;
+        const float d = static_cast<float>(in[i]) - mean[i];
+        mean[i] += rate * d;
+        sigma[i] = std::sqrt((1.0f - rate) * sigma[i] * sigma[i] + rate * d * d);
+      }
+    }
+  }
+}
+
+void BackgroundLearnerOptions::Check() const {
+  CheckOption(max_samples >= 3, "max_samples", max_samples, "max_samples >= 3");
+  CheckOption(min_sigma > 0.0f, "min_sigma", min_sigma, "min_sigma > 0");
+  CheckOption(change_sigmas > 0.0f, "change_sigmas", change_sigmas, "change_sigmas > 0");
+  CheckOption(stable_fraction > 0.5f && stable_fraction <= 1.0f, "stable_fraction",
+              stable_fraction, "0.5 < stable_fraction <= 1");
+  CheckOption(never_seen_sigmas > 0.0f, "never_seen_sigmas", never_seen_sigmas,
+              "never_seen_sigmas > 0");
+}
+
+BackgroundLearner::BackgroundLearner(const Options& options) : options_(options) {
+  options_.Check();
+}
+
+void BackgroundLearner::Add(const cv::Mat& bgr) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) {
+    throw InputError("background learner: frames must be non-empty 8-bit colour images");
+  }
+  if (!samples_.empty() && bgr.size() != samples_.front().size()) {
+    throw InputError("background learner: frame is " + SizeText(bgr.size()) +
+                     " but earlier frames are " + SizeText(samples_.front().size()));
+  }
+  if (fed_++ % stride_ != 0) return;
+  samples_.push_back(bgr.clone());
+  if (static_cast<int>(samples_.size()) >= options_.max_samples) {
+    // Keep every other sample; the stride doubles so the spacing stays even.
+    size_t kept = 0;
+    for (size_t i = 0; i < samples_.size(); i += 2) samples_[kept++] = samples_[i];
+    samples_.resize(kept);
+    stride_ *= 2;  // frames fed so far keep their indices; kept ones are multiples of stride_
+  }
+}
+
+BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
+  if (samples_.empty()) throw InputError("background learner: no frames to learn from");
+  const int n = static_cast<int>(samples_.size());
+  const int rows = samples_.front().rows;
+  const int cols = samples_.front().cols;
+  const int pixels = rows * cols;
+  std::vector<const uint8_t*> data(n);
+  std::vector<cv::Mat> continuous(n);
+  for (int k = 0; k < n; ++k) {
+    continuous[k] = samples_[k].isContinuous() ? samples_[k] : samples_[k].clone();
+    data[k] = continuous[k].ptr<uint8_t>();
+  }
+
+  // 1. Per-pixel median and median absolute deviation.
+  cv::Mat median(rows, cols, CV_32FC3), mad_sigma(rows, cols, CV_32FC3);
+  float* med = median.ptr<float>();
+  float* mad = mad_sigma.ptr<float>();
+  ParallelFor(rows, 16, 0, [&](int, int begin, int end) {
+    std::vector<float> values(n);
+    for (int i = begin * cols * 3; i < end * cols * 3; ++i) {
+      for (int k = 0; k < n; ++k) values[k] = data[k][i];
+      const float m = MedianOf(values.data(), n);
+      for (int k = 0; k < n; ++k) values[k] = std::abs(static_cast<float>(data[k][i]) - m);
+      med[i] = m;
+      mad[i] = kMadToSigma * MedianOf(values.data(), n);
+    }
+  });
+  // The scene's typical noise per channel: the median of the per-pixel noise.
+  std::array<float, 3> global_sigma{};
+  {
+    std::vector<float> channel(pixels);
+    for (int c = 0; c < 3; ++c) {
+      for (int p = 0; p < pixels; ++p) channel[p] = mad[3 * p + c];
+      global_sigma[c] = std::max(MedianOf(channel.data(), pixels), options_.min_sigma);
+    }
+  }
+  cv::Mat sigma(rows, cols, CV_32FC3);
+  float* sig = sigma.ptr<float>();
+  for (int p = 0; p < pixels; ++p) {
+    for (int c = 0; c < 3; ++c) {
+      sig[3 * p + c] = std::max({mad[3 * p + c], 0.7f * global_sigma[c], options_.min_sigma});
+    }
+  }
+
+  // 2. Stable pixels: (almost) every sample agrees with the median.
+  cv::Mat stable(rows, cols, CV_8UC1);
+  uint8_t* st = stable.ptr<uint8_t>();
+  const int needed = static_cast<int>(std::ceil(options_.stable_fraction * n));
+  ParallelFor(rows, 16, 0, [&](int, int begin, int end) {
+    for (int p = begin * cols; p < end * cols; ++p) {
+      int agree = 0;
+      for (int k = 0; k < n; ++k) {
+        bool close = true;
+        for (int c = 0; c < 3 && close; ++c) {
+          const int i = 3 * p + c;
+          close = std::abs(data[k][i] - med[i]) <= options_.change_sigmas * sig[i];
+        }
+        agree += close ? 1 : 0;
+      }
+      st[p] = agree >= needed ? 255 : 0;
+    }
+  });
+  // Stable islands enclosed by changing pixels may be an athlete who never
+  // moved there: only stable pixels connected to the image border are trusted.
+  cv::Mat labels;
+  const int count = cv::connectedComponents(stable, labels, 8, CV_32S);
+  std::vector<uint8_t> touches_border(count, 0);
+  for (int x = 0; x < cols; ++x) {
+    touches_border[labels.at<int>(0, x)] = 1;
+    touches_border[labels.at<int>(rows - 1, x)] = 1;
+  }
+  for (int y = 0; y < rows; ++y) {
+    touches_border[labels.at<int>(y, 0)] = 1;
+    touches_border[labels.at<int>(y, cols - 1)] = 1;
+  }
+  std::vector<uint8_t> resolved(pixels, 0);
+  const int* lab = labels.ptr<int>();
+  int num_stable = 0;
+  for (int p = 0; p < pixels; ++p) {
+    if (st[p] != 0 && touches_border[lab[p]] != 0) {
+      resolved[p] = 1;
+      ++num_stable;
+    }
+  }
+
+  cv::Mat mean = median.clone();
+  float* out = mean.ptr<float>();
+  int unseen = 0;
+  if (num_stable > 0) {
+    // 3. Resolve the changing pixels from the outside in, one ring at a time.
+    std::vector<int> ring, next;
+    std::vector<uint8_t> queued(pixels, 0);
+    auto enqueue_neighbours = [&](int p, std::vector<int>* into) {
+      const int y = p / cols, x = p % cols;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int yy = y + dy, xx = x + dx;
+          if (yy < 0 || yy >= rows || xx < 0 || xx >= cols) continue;
+          const int q = yy * cols + xx;
+          if (resolved[q] == 0 && queued[q] == 0) {
+            queued[q] = 1;
+            into->push_back(q);
+          }
+        }
+      }
+    };
+    for (int p = 0; p < pixels; ++p) {
+      if (resolved[p] != 0) enqueue_neighbours(p, &ring);
+    }
+    std::vector<float> cluster(n);
+    while (!ring.empty()) {
+      for (const int p : ring) {
+        const int y = p / cols, x = p % cols;
+        std::array<float, 3> ref{}, ref_sigma{};
+        int num = 0;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int yy = y + dy, xx = x + dx;
+            if (yy < 0 || yy >= rows || xx < 0 || xx >= cols) continue;
+            const int q = yy * cols + xx;
+            if (resolved[q] != 1) continue;  // 1: resolved before this ring
+            for (int c = 0; c < 3; ++c) {
+              ref[c] += out[3 * q + c];
+              ref_sigma[c] += sig[3 * q + c];
+            }
+            ++num;
+          }
+        }
+        for (int c = 0; c < 3; ++c) {
+          ref[c] /= static_cast<float>(num);
+          ref_sigma[c] /= static_cast<float>(num);
+        }
+        // The sample closest to the neighbours' background.
+        int best = 0;
+        float best_d2 = 1e30f;
+        for (int k = 0; k < n; ++k) {
+          float d2 = 0.0f;
+          for (int c = 0; c < 3; ++c) {
+            const float d = (data[k][3 * p + c] - ref[c]) / ref_sigma[c];
+            d2 += d * d;
+          }
+          if (d2 < best_d2) {
+            best_d2 = d2;
+            best = k;
+          }
+        }
+        if (best_d2 > options_.never_seen_sigmas * options_.never_seen_sigmas * 3.0f) {
+          for (int c = 0; c < 3; ++c) {
+            out[3 * p + c] = ref[c];
+            sig[3 * p + c] = ref_sigma[c];
+          }
+          ++unseen;
+        } else {
+          // The median of the samples that agree with the chosen one.
+          for (int c = 0; c < 3; ++c) {
+            const int i = 3 * p + c;
+            const float centre = data[best][i];
+            int m = 0;
+            for (int k = 0; k < n; ++k) {
+              if (std::abs(data[k][i] - centre) <= options_.change_sigmas * ref_sigma[c]) {
+                cluster[m++] = data[k][i];
+              }
+            }
+            out[i] = MedianOf(cluster.data(), m);
+            sig[i] = std::max(ref_sigma[c], 0.7f * global_sigma[c]);
+          }
+        }
+      }
+      for (const int p : ring) resolved[p] = 2;
+      next.clear();
+      for (const int p : ring) enqueue_neighbours(p, &next);
+      for (const int p : ring) resolved[p] = 1;
+      ring.swap(next);
+    }
+  }
+
+  if (summary != nullptr) {
+    summary->frames_fed = fed_;
+    summary->samples = n;
+    summary->stable_fraction = static_cast<double>(num_stable) / pixels;
+    summary->unseen_fraction = static_cast<double>(unseen) / pixels;
+    summary->noise_sigma = (global_sigma[0] + global_sigma[1] + global_sigma[2]) / 3.0f;
+  }
+  return BackgroundModel(mean, sigma);
+}
+
+}  // namespace takeoff::vision

@@ -1,0 +1,352 @@
+#include "takeoff/vision/evidence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "takeoff/core/error.h"
+
+namespace takeoff::vision {
+namespace {
+
+constexpr int kSmallWidth = 160;  // width of the images the camera shift is estimated on
+constexpr int kRatioStep = 4;     // brightness ratio sampled on every 4th row and column
+
+std::string SizeText(const cv::Size& size) {
+  return std::to_string(size.width) + "x" + std::to_string(size.height);
+}
+
+// Allocates `m` only when its size or type differ (then once per size).
+void Ensure(cv::Mat* m, cv::Size size, int type) {
+  if (m->size() != size || m->type() != type) m->create(size, type);
+}
+
+}  // namespace
+
+void EvidenceOptions::Check() const {
+  CheckOption(weak_sigmas > 0.0f, "weak_sigmas", weak_sigmas, "weak_sigmas > 0");
+  CheckOption(strong_sigmas > weak_sigmas, "strong_sigmas", strong_sigmas,
+              "strong_sigmas > weak_sigmas");
+  CheckOption(shadow_min_ratio > 0.0f && shadow_min_ratio < 1.0f, "shadow_min_ratio",
+              shadow_min_ratio, "0 < shadow_min_ratio < 1");
+  CheckOption(shadow_max_ratio > shadow_min_ratio && shadow_max_ratio <= 1.0f, "shadow_max_ratio",
+              shadow_max_ratio, "shadow_min_ratio < shadow_max_ratio <= 1");
+  CheckOption(shadow_chroma_sigmas > 0.0f, "shadow_chroma_sigmas", shadow_chroma_sigmas,
+              "shadow_chroma_sigmas > 0");
+  CheckOption(min_region_fraction >= 0.0f && min_region_fraction < 1.0f, "min_region_fraction",
+              min_region_fraction, "0 <= min_region_fraction < 1");
+  CheckOption(person_fraction > 0.0f && person_fraction <= 1.0f, "person_fraction",
+              person_fraction, "0 < person_fraction <= 1");
+  CheckOption(person_relative > 0.0f && person_relative <= 1.0f, "person_relative",
+              person_relative, "0 < person_relative <= 1");
+  CheckOption(max_hole_fraction >= 0.0f && max_hole_fraction <= 1.0f, "max_hole_fraction",
+              max_hole_fraction, "0 <= max_hole_fraction <= 1");
+  CheckOption(fragment_margin >= 0.0f, "fragment_margin", fragment_margin, "fragment_margin >= 0");
+  CheckOption(max_camera_shift_px > 0.0f, "max_camera_shift_px", max_camera_shift_px,
+              "max_camera_shift_px > 0");
+  CheckOption(max_brightness_change > 0.0f, "max_brightness_change", max_brightness_change,
+              "max_brightness_change > 0");
+  CheckOption(update_rate >= 0.0f && update_rate < 1.0f, "update_rate", update_rate,
+              "0 <= update_rate < 1");
+}
+
+EvidenceExtractor::EvidenceExtractor(const BackgroundModel& background, const Options& options)
+    : options_(options), background_(background.mean().clone(), background.sigma().clone()) {
+  options_.Check();
+  if (background_.empty()) throw UsageError("EvidenceExtractor: the background model is empty");
+  const cv::Size size = background_.size();
+  cv::Mat grey;
+  cv::transform(background_.mean(), grey, cv::Matx13f(1.0f, 1.0f, 1.0f) * (1.0f / (3.0f * 255.0f)));
+  background_intensity_ = grey;
+  const int small_width = std::min(kSmallWidth, size.width);
+  const int small_height = std::max(8, size.height * small_width / size.width);
+  cv::resize(background_intensity_, background_grey_small_, cv::Size(small_width, small_height), 0,
+             0, cv::INTER_AREA);
+  cv::createHanningWindow(window_, background_grey_small_.size(), CV_32F);
+  ratios_.reserve(static_cast<size_t>((size.width / kRatioStep + 1) * (size.height / kRatioStep + 1)));
+}
+
+void EvidenceExtractor::Reset() { has_previous_ = false; }
+
+void EvidenceExtractor::Colour(const cv::Mat& bgr, Evidence* evidence) {
+  constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
+  constexpr float kSixth = kTwoPi / 6.0f;
+  for (int y = 0; y < bgr.rows; ++y) {
+    const uint8_t* in = bgr.ptr<uint8_t>(y);
+    float* h = evidence->hue.ptr<float>(y);
+    float* s = evidence->saturation.ptr<float>(y);
+    float* i = evidence->intensity.ptr<float>(y);
+    for (int x = 0; x < bgr.cols; ++x) {
+      const int b = in[3 * x], g = in[3 * x + 1], r = in[3 * x + 2];
+      const int sum = b + g + r;
+      const int hi = std::max({b, g, r});
+      const int lo = std::min({b, g, r});
+      i[x] = static_cast<float>(sum) * (1.0f / (3.0f * 255.0f));
+      s[x] = sum > 0 ? 1.0f - 3.0f * static_cast<float>(lo) / static_cast<float>(sum) : 0.0f;
+      const int range = hi - lo;
+      float hue = 0.0f;
+      if (range > 0) {
+        const float inv = 1.0f / static_cast<float>(range);
+        if (hi == r) {
+          hue = static_cast<float>(g - b) * inv;
+          if (hue < 0.0f) hue += 6.0f;
+        } else if (hi == g) {
+          hue = static_cast<float>(b - r) * inv + 2.0f;
+        } else {
+          hue = static_cast<float>(r - g) * inv + 4.0f;
+        }
+      }
+      h[x] = hue * kSixth;
+    }
+  }
+}
+
+void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidence* evidence) {
+  const float weak2 = options_.weak_sigmas * options_.weak_sigmas;
+  const float strong2 = options_.strong_sigmas * options_.strong_sigmas;
+  const float chroma2 = options_.shadow_chroma_sigmas * options_.shadow_chroma_sigmas;
+  const float lo = options_.shadow_min_ratio, hi = options_.shadow_max_ratio;
+  for (int y = 0; y < bgr.rows; ++y) {
+    const uint8_t* in = bgr.ptr<uint8_t>(y);
+    const float* mean = background_.mean().ptr<float>(y);
+    const float* sigma = background_.sigma().ptr<float>(y);
+    float* prob = evidence->foreground.ptr<float>(y);
+    uint8_t* strong = strong_.ptr<uint8_t>(y);
+    uint8_t* weak = weak_.ptr<uint8_t>(y);
+    for (int x = 0; x < bgr.cols; ++x) {
+      float d2 = 0.0f, ib = 0.0f, bb = 0.0f;
+      float v[3], m[3], w[3];
+      for (int c = 0; c < 3; ++c) {
+        v[c] = in[3 * x + c];
+        m[c] = gain * mean[3 * x + c];
+        w[c] = 1.0f / (sigma[3 * x + c] * sigma[3 * x + c]);
+        const float d = v[c] - m[c];
+        d2 += d * d * w[c];
+        ib += v[c] * m[c] * w[c];
+        bb += m[c] * m[c] * w[c];
+      }
+      if (d2 > weak2 && bb > 0.0f) {
+        // Shadow: the background scaled down by alpha, to within the noise.
+        const float alpha = ib / bb;
+        if (alpha >= lo && alpha <= hi) {
+          float r2 = 0.0f;
+          for (int c = 0; c < 3; ++c) {
+            const float d = v[c] - alpha * m[c];
+            r2 += d * d * w[c];
+          }
+          if (r2 < chroma2) d2 = r2;
+        }
+      }
+      // Background: chi-square with 3 degrees of freedom; the foreground is
+      // flat in colour, with the prior folded into weak_sigmas (p = 0.5 there).
+      const float t = 0.5f * (d2 - weak2);
+      prob[x] = t > 30.0f ? 1.0f : (t < -30.0f ? 0.0f : 1.0f / (1.0f + std::exp(-t)));
+      weak[x] = d2 > weak2 ? 255 : 0;
+      strong[x] = d2 > strong2 ? 255 : 0;
+    }
+  }
+}
+
+void EvidenceExtractor::SelectAthlete(Evidence* evidence) {
+  FrameStatus& status = evidence->status;
+  const int rows = weak_.rows, cols = weak_.cols;
+  const double pixels = static_cast<double>(rows) * cols;
+  const int count =
+      cv::connectedComponentsWithStats(weak_, labels_, stats_, centroids_, 8, CV_32S);
+  // keep_ holds, per label: [has strong seed, overlap with the previous silhouette].
+  keep_.assign(static_cast<size_t>(2 * count), 0);
+  for (int y = 0; y < rows; ++y) {
+    const int* lab = labels_.ptr<int>(y);
+    const uint8_t* strong = strong_.ptr<uint8_t>(y);
+    const uint8_t* prev = has_previous_ ? previous_.ptr<uint8_t>(y) : nullptr;
+    for (int x = 0; x < cols; ++x) {
+      if (lab[x] == 0) continue;
+      if (strong[x] != 0) keep_[2 * lab[x]] = 1;
+      if (prev != nullptr && prev[x] != 0) ++keep_[2 * lab[x] + 1];
+    }
+  }
+  const int min_area = static_cast<int>(std::ceil(options_.min_region_fraction * pixels));
+  int largest = 0, largest_area = 0, best_overlap = 0, tracked = 0;
+  for (int l = 1; l < count; ++l) {
+    const int area = stats_.at<int>(l, cv::CC_STAT_AREA);
+    if (keep_[2 * l] == 0 || area < min_area) {
+      keep_[2 * l] = 0;
+      continue;
+    }
+    if (area > largest_area) {
+      largest_area = area;
+      largest = l;
+    }
+    if (keep_[2 * l + 1] > best_overlap) {
+      best_overlap = keep_[2 * l + 1];
+      tracked = l;
+    }
+  }
+  const double person_area =
+      std::max(options_.person_fraction * pixels, static_cast<double>(options_.person_relative) * largest_area);
+  status.people = 0;
+  for (int l = 1; l < count; ++l) {
+    if (keep_[2 * l] != 0 && stats_.at<int>(l, cv::CC_STAT_AREA) >= person_area) ++status.people;
+  }
+  int athlete = tracked != 0 && stats_.at<int>(tracked, cv::CC_STAT_AREA) >= person_area
+                    ? tracked
+                    : largest;
+  if (athlete != 0 && largest_area < options_.person_fraction * pixels) athlete = 0;
+  status.no_person = athlete == 0;
+  status.several_people = status.people > 1;
+
+  // The athlete's region and the fragments beside it.
+  cv::Rect box;
+  if (athlete != 0) {
+    box = cv::Rect(stats_.at<int>(athlete, cv::CC_STAT_LEFT), stats_.at<int>(athlete, cv::CC_STAT_TOP),
+                   stats_.at<int>(athlete, cv::CC_STAT_WIDTH),
+                   stats_.at<int>(athlete, cv::CC_STAT_HEIGHT));
+    const int margin = static_cast<int>(options_.fragment_margin * std::max(box.width, box.height));
+    const cv::Rect grown(box.x - margin, box.y - margin, box.width + 2 * margin,
+                         box.height + 2 * margin);
+    for (int l = 1; l < count; ++l) {
+      if (keep_[2 * l] == 0) continue;
+      const cv::Rect r(stats_.at<int>(l, cv::CC_STAT_LEFT), stats_.at<int>(l, cv::CC_STAT_TOP),
+                       stats_.at<int>(l, cv::CC_STAT_WIDTH), stats_.at<int>(l, cv::CC_STAT_HEIGHT));
+      const bool person = stats_.at<int>(l, cv::CC_STAT_AREA) >= person_area;
+      const bool keep = l == athlete || (!person && (r & grown).area() > 0);
+      keep_[2 * l] = keep ? 1 : 0;
+    }
+  } else {
+    std::fill(keep_.begin(), keep_.end(), 0);
+  }
+  cv::Mat& silhouette = evidence->silhouette;
+  int area = 0;
+  int x0 = cols, y0 = rows, x1 = -1, y1 = -1;
+  for (int y = 0; y < rows; ++y) {
+    const int* lab = labels_.ptr<int>(y);
+    uint8_t* out = silhouette.ptr<uint8_t>(y);
+    for (int x = 0; x < cols; ++x) {
+      const bool on = lab[x] != 0 && keep_[2 * lab[x]] != 0;
+      out[x] = on ? 255 : 0;
+      if (on) {
+        ++area;
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+      }
+    }
+  }
+
+  // Fill holes: background not connected to the outside, up to a size.
+  if (area > 0 && options_.max_hole_fraction > 0.0f) {
+    fill_.setTo(0);
+    silhouette.copyTo(fill_(cv::Rect(1, 1, cols, rows)));
+    cv::floodFill(fill_, cv::Point(0, 0), cv::Scalar(128), nullptr, cv::Scalar(), cv::Scalar(), 4);
+    cv::compare(fill_(cv::Rect(1, 1, cols, rows)), 0, holes_, cv::CMP_EQ);
+    const int hole_count =
+        cv::connectedComponentsWithStats(holes_, labels_, stats_, centroids_, 4, CV_32S);
+    const int max_hole = static_cast<int>(options_.max_hole_fraction * area);
+    for (int l = 1; l < hole_count; ++l) {
+      if (stats_.at<int>(l, cv::CC_STAT_AREA) > max_hole) continue;
+      const cv::Rect r(stats_.at<int>(l, cv::CC_STAT_LEFT), stats_.at<int>(l, cv::CC_STAT_TOP),
+                       stats_.at<int>(l, cv::CC_STAT_WIDTH), stats_.at<int>(l, cv::CC_STAT_HEIGHT));
+      for (int y = r.y; y < r.y + r.height; ++y) {
+        const int* lab = labels_.ptr<int>(y);
+        uint8_t* out = silhouette.ptr<uint8_t>(y);
+        for (int x = r.x; x < r.x + r.width; ++x) {
+          if (lab[x] == l) {
+            out[x] = 255;
+            ++area;
+          }
+        }
+      }
+    }
+  }
+  status.foreground_fraction = static_cast<float>(area / pixels);
+  status.athlete_box = area > 0 ? cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) : cv::Rect();
+  status.cut_by_border =
+      area > 0 && (x0 == 0 || y0 == 0 || x1 == cols - 1 || y1 == rows - 1);
+  silhouette.copyTo(previous_);
+  has_previous_ = area > 0;
+}
+
+void EvidenceExtractor::EstimateCamera(const cv::Mat& bgr, Evidence* evidence) {
+  cv::resize(evidence->intensity, frame_grey_small_, background_grey_small_.size(), 0, 0,
+             cv::INTER_AREA);
+  double response = 0.0;
+  const cv::Point2d shift =
+      cv::phaseCorrelate(background_grey_small_, frame_grey_small_, window_, &response);
+  const double scale = static_cast<double>(bgr.cols) / background_grey_small_.cols;
+  evidence->status.camera_shift_px = static_cast<float>(std::hypot(shift.x, shift.y) * scale);
+  evidence->status.moving_camera = evidence->status.camera_shift_px > options_.max_camera_shift_px;
+}
+
+void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) {
+    throw InputError("evidence: frames must be non-empty 8-bit colour images");
+  }
+  const cv::Size size = background_.size();
+  if (bgr.size() != size) {
+    throw InputError("evidence: frame is " + SizeText(bgr.size()) + " but the background is " +
+                     SizeText(size));
+  }
+  Ensure(&evidence->silhouette, size, CV_8UC1);
+  Ensure(&evidence->foreground, size, CV_32FC1);
+  Ensure(&evidence->distance_inside, size, CV_32FC1);
+  Ensure(&evidence->distance_outside, size, CV_32FC1);
+  Ensure(&evidence->gradient_magnitude, size, CV_32FC1);
+  Ensure(&evidence->gradient_orientation, size, CV_32FC1);
+  Ensure(&evidence->hue, size, CV_32FC1);
+  Ensure(&evidence->saturation, size, CV_32FC1);
+  Ensure(&evidence->intensity, size, CV_32FC1);
+  Ensure(&strong_, size, CV_8UC1);
+  Ensure(&weak_, size, CV_8UC1);
+  Ensure(&inverse_, size, CV_8UC1);
+  Ensure(&fill_, cv::Size(size.width + 2, size.height + 2), CV_8UC1);
+  FrameStatus& status = evidence->status;
+  status = FrameStatus();
+
+  Colour(bgr, evidence);
+
+  // Global brightness: the median ratio of frame to background intensity.
+  ratios_.clear();
+  for (int y = kRatioStep / 2; y < size.height; y += kRatioStep) {
+    const float* in = evidence->intensity.ptr<float>(y);
+    const float* bg = background_intensity_.ptr<float>(y);
+    for (int x = kRatioStep / 2; x < size.width; x += kRatioStep) {
+      if (bg[x] > 0.02f) ratios_.push_back(in[x] / bg[x]);
+    }
+  }
+  float ratio = 1.0f;
+  if (!ratios_.empty()) {
+    auto mid = ratios_.begin() + static_cast<std::ptrdiff_t>(ratios_.size() / 2);
+    std::nth_element(ratios_.begin(), mid, ratios_.end());
+    ratio = *mid;
+  }
+  status.brightness_ratio = ratio;
+  status.lighting_change = std::abs(ratio - 1.0f) > options_.max_brightness_change;
+
+  ForegroundScores(bgr, options_.compensate_gain ? ratio : 1.0f, evidence);
+  SelectAthlete(evidence);
+
+  cv::distanceTransform(evidence->silhouette, evidence->distance_inside, cv::DIST_L2,
+                        cv::DIST_MASK_5);
+  cv::bitwise_not(evidence->silhouette, inverse_);
+  cv::distanceTransform(inverse_, evidence->distance_outside, cv::DIST_L2, cv::DIST_MASK_5);
+
+  cv::Sobel(evidence->intensity, grad_x_, CV_32F, 1, 0, 3, 0.125);
+  cv::Sobel(evidence->intensity, grad_y_, CV_32F, 0, 1, 3, 0.125);
+  cv::cartToPolar(grad_x_, grad_y_, evidence->gradient_magnitude, evidence->gradient_orientation);
+
+  EstimateCamera(bgr, evidence);
+
+  if (options_.update_rate > 0.0f && !status.moving_camera && !status.lighting_change) {
+    // Live cameras: learn slowly where there is no person (with a margin).
+    cv::threshold(evidence->distance_outside, grad_x_, 3.0, 255.0, cv::THRESH_BINARY_INV);
+    grad_x_.convertTo(inverse_, CV_8U);
+    background_.Update(bgr, inverse_, options_.update_rate);
+    cv::transform(background_.mean(), background_intensity_,
+                  cv::Matx13f(1.0f, 1.0f, 1.0f) * (1.0f / (3.0f * 255.0f)));
+  }
+}
+
+}  // namespace takeoff::vision

@@ -1,0 +1,138 @@
+#pragma once
+
+// The per-frame image evidence the tracker scores poses against: the
+// athlete's silhouette (binary and soft), its distance transforms (for the
+// silhouette and edge terms), the gradient (edge error, Equation 2) and the
+// colour as hue, saturation and intensity (region error, Equation 3), plus
+// per-frame status flags that say when the evidence cannot be trusted.
+//
+// Conventions: images are row-major with pixel centres at integer + 0.5
+// (docs/formats.md); all buffers of an Evidence have the frame's size and are
+// allocated on the first Compute() and reused afterwards (their data pointers
+// do not change while the frame size stays the same).
+//
+// Foreground test, per pixel, against a BackgroundModel: the colour
+// difference in units of that pixel's noise. A pixel darker than the
+// background by a factor in [shadow_min_ratio, shadow_max_ratio] whose colour
+// is the background's scaled by that factor (same chromaticity, to within the
+// noise) is a cast shadow, not athlete. Strong pixels seed the silhouette and
+// weak ones extend it (hysteresis); small specks are dropped, the athlete's
+// region is chosen (the largest, or the one that overlaps the previous
+// frame's silhouette), fragments next to it are kept, and holes are filled.
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "takeoff/vision/background.h"
+
+namespace takeoff::vision {
+
+// What went wrong with a frame, as flags the tracker can act on.
+struct FrameStatus {
+  bool moving_camera = false;    // the picture shifted against the background
+  bool lighting_change = false;  // global brightness differs from the background's
+  bool no_person = false;        // no foreground region large enough for a person
+  bool several_people = false;   // more than one region large enough for a person
+  bool cut_by_border = false;    // the athlete's region touches the image border
+  float camera_shift_px = 0;     // estimated global shift against the background, pixels
+  float brightness_ratio = 1;    // median frame / background intensity
+  float foreground_fraction = 0; // share of pixels in the silhouette
+  int people = 0;                // regions large enough for a person
+  cv::Rect athlete_box;          // bounding box of the silhouette (empty when none)
+  // True when none of the flags is raised.
+  bool ok() const {
+    return !moving_camera && !lighting_change && !no_person && !several_people && !cut_by_border;
+  }
+};
+
+// One frame's evidence; every buffer has the frame's size.
+struct Evidence {
+  cv::Mat silhouette;        // CV_8UC1, 255 = athlete, 0 = not
+  cv::Mat foreground;        // CV_32FC1, probability in [0, 1] that a pixel is foreground
+  cv::Mat distance_inside;   // CV_32FC1, inside the silhouette: distance to the nearest
+                             // outside pixel (px); 0 outside
+  cv::Mat distance_outside;  // CV_32FC1, outside: distance to the nearest silhouette pixel
+                             // (px); 0 inside; large everywhere when the silhouette is empty
+  cv::Mat gradient_magnitude;    // CV_32FC1, |Sobel gradient| of the intensity (0..1 per pixel)
+  cv::Mat gradient_orientation;  // CV_32FC1, direction of the gradient in radians, [0, 2 pi)
+  cv::Mat hue;               // CV_32FC1, radians in [0, 2 pi) (hexcone hue; 0 for greys)
+  cv::Mat saturation;        // CV_32FC1, 1 - min(R, G, B) / I, in [0, 1]
+  cv::Mat intensity;         // CV_32FC1, (R + G + B) / 3, in [0, 1]
+  FrameStatus status;        // what to trust
+};
+
+// How EvidenceExtractor separates the athlete and judges the frame.
+struct EvidenceOptions {
+  float strong_sigmas = 6.0f;        // colour difference (noise std-devs) that seeds the
+                                     // silhouette, > weak_sigmas
+  float weak_sigmas = 3.5f;          // difference that extends a seeded region, > 0
+  float shadow_min_ratio = 0.4f;     // darkest shadow: frame / background brightness, (0, 1)
+  float shadow_max_ratio = 0.95f;    // lightest shadow, in (shadow_min_ratio, 1]
+  float shadow_chroma_sigmas = 3.0f; // chromaticity agreement of a shadow, noise std-devs, > 0
+  float min_region_fraction = 0.0005f;  // specks smaller than this share of the image are
+                                        // dropped, [0, 1)
+  float person_fraction = 0.002f;    // a region of at least this share of the image and
+  float person_relative = 0.2f;      // this share of the largest one counts as a person, (0, 1]
+  float max_hole_fraction = 0.05f;   // holes up to this share of the silhouette's area are
+                                     // filled (larger ones are gaps between limbs), [0, 1]
+  float fragment_margin = 0.15f;     // fragments within this share of the athlete's box size
+                                     // of the box are kept with it, >= 0
+  float max_camera_shift_px = 1.5f;  // larger global shifts flag a moving camera, > 0
+  float max_brightness_change = 0.15f;  // |ratio - 1| above this flags a lighting change, > 0
+  bool compensate_gain = true;       // scale the background by the brightness ratio
+  float update_rate = 0.0f;          // live cameras: blend rate of background pixels, [0, 1)
+  void Check() const;                // throws InvalidOptions naming the field
+};
+
+// Computes Evidence frame after frame against one background. Keeps the
+// previous silhouette to follow the same athlete. Not thread-safe; not copyable.
+class EvidenceExtractor {
+ public:
+  // How to extract (see EvidenceOptions).
+  using Options = EvidenceOptions;
+
+  // Takes a copy of `background` (non-empty; UsageError otherwise).
+  explicit EvidenceExtractor(const BackgroundModel& background, const Options& options = {});
+  EvidenceExtractor(const EvidenceExtractor&) = delete;
+  EvidenceExtractor& operator=(const EvidenceExtractor&) = delete;
+
+  // Fills `evidence` for `bgr` (CV_8UC3 of the background's size; InputError
+  // naming both sizes otherwise), reusing its buffers.
+  void Compute(const cv::Mat& bgr, Evidence* evidence);
+
+  // Forgets the previous silhouette (a cut in the video).
+  void Reset();
+  // The background in use (updated when update_rate > 0).
+  const BackgroundModel& background() const { return background_; }
+
+ private:
+  void ForegroundScores(const cv::Mat& bgr, float gain, Evidence* evidence);
+  void SelectAthlete(Evidence* evidence);
+  void EstimateCamera(const cv::Mat& bgr, Evidence* evidence);
+  void Colour(const cv::Mat& bgr, Evidence* evidence);
+
+  Options options_;
+  BackgroundModel background_;
+  cv::Mat background_grey_small_;  // for the phase correlation
+  cv::Mat frame_grey_small_;
+  cv::Mat frame_grey_small_8u_;
+  cv::Mat window_;
+  cv::Mat strong_;      // CV_8UC1 seeds
+  cv::Mat weak_;        // CV_8UC1 candidates
+  cv::Mat labels_;      // CV_32SC1
+  cv::Mat stats_;
+  cv::Mat centroids_;
+  cv::Mat fill_;        // hole filling, one pixel larger on each side
+  cv::Mat previous_;    // previous silhouette
+  cv::Mat inverse_;     // complement of the silhouette
+  cv::Mat background_intensity_;  // CV_32FC1, (B + G + R) / 3 / 255 of the background
+  cv::Mat holes_;       // CV_8UC1
+  cv::Mat grad_x_;
+  cv::Mat grad_y_;
+  std::vector<float> ratios_;
+  std::vector<int> keep_;
+  bool has_previous_ = false;
+};
+
+}  // namespace takeoff::vision
