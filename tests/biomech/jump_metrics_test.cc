@@ -41,8 +41,8 @@ TEST(MeasureJumps, RecoversTheExactTakeoffWithoutNoise) {
   EXPECT_NEAR(jump.takeoff_angle_rad * kRadToDeg, AngleOf(truth.takeoff_velocity_mps) * kRadToDeg,
               0.1);
   EXPECT_NEAR(jump.height_m, truth.height_m, 1e-3);
-  EXPECT_NEAR(jump.height_from_flight_time_m, kStandardGravityMps2 * std::pow(truth.flight_time_s, 2) / 8,
-              1e-3);
+  EXPECT_NEAR(jump.height_from_flight_time_m,
+              kStandardGravityMps2 * std::pow(truth.flight_time_s, 2) / 8, 1e-3);
   EXPECT_NEAR(jump.com_peak_height_m, truth.com_peak_height_m, 1e-3);
   EXPECT_NEAR(jump.distance_m, truth.distance_m, 1e-3);
   EXPECT_NEAR(jump.takeoff_com_in_world.z(), truth.takeoff_com_height_m, 1e-3);
@@ -69,9 +69,9 @@ TEST(MeasureJumps, RecoversRandomTakeoffsWithoutNoise) {
     const double speed = 2.5 + 2.0 * uniform(rng);
     const double angle = (35.0 + 50.0 * uniform(rng)) / kRadToDeg;
     const double heading = 2 * std::numbers::pi * uniform(rng);
-    jump.takeoff_velocity_mps = Eigen::Vector3d(speed * std::cos(angle) * std::cos(heading),
-                                                speed * std::cos(angle) * std::sin(heading),
-                                                speed * std::sin(angle));
+    jump.takeoff_velocity_mps =
+        Eigen::Vector3d(speed * std::cos(angle) * std::cos(heading),
+                        speed * std::cos(angle) * std::sin(heading), speed * std::sin(angle));
     jump.push_s = 0.3;
     // Odd trials draw the legs up in flight (landing lower than take-off).
     const bool legs_move = trial % 2 == 1;
@@ -87,10 +87,10 @@ TEST(MeasureJumps, RecoversRandomTakeoffsWithoutNoise) {
     // The legs are still being drawn up just before touch-down, which the
     // rigid-feet assumption of the landing instant does not model.
     ASSERT_NEAR(m.landing_time_s, truth.landing_time_s, legs_move ? 0.003 : 0.05 * frame_s)
-        << "trial " << trial << " fps " << spec.fps << " v " << jump.takeoff_velocity_mps.transpose()
-        << " shortening " << jump.landing_shortening_m << " method "
-        << static_cast<int>(m.landing_method) << " landing frame " << m.landing_frame << " truth "
-        << truth.landing_frame << " yaw " << spec.facing_yaw_rad;
+        << "trial " << trial << " fps " << spec.fps << " v "
+        << jump.takeoff_velocity_mps.transpose() << " shortening " << jump.landing_shortening_m
+        << " method " << static_cast<int>(m.landing_method) << " landing frame " << m.landing_frame
+        << " truth " << truth.landing_frame << " yaw " << spec.facing_yaw_rad;
     // Frames are exact unless the instant lies within the time tolerance of a frame.
     auto near_frame = [&](double t) {
       return std::abs(t * spec.fps - std::round(t * spec.fps)) < 0.05;
@@ -116,8 +116,8 @@ TEST(MeasureJumps, RecoversRandomTakeoffsWithoutNoise) {
 
 TEST(MeasureJumps, StaysWithinToleranceWithNoise) {
   for (const double noise_m : {0.005, 0.01}) {
-    double worst_instant_frames = 0.0, worst_speed = 0.0, worst_angle_deg = 0.0,
-           worst_height = 0.0, worst_distance = 0.0;
+    double worst_instant_frames = 0.0, worst_speed = 0.0, worst_angle_deg = 0.0, worst_height = 0.0,
+           worst_distance = 0.0;
     for (unsigned seed = 1; seed <= 20; ++seed) {
       SyntheticSeriesSpec spec;
       spec.noise_m = noise_m;
@@ -131,9 +131,11 @@ TEST(MeasureJumps, StaysWithinToleranceWithNoise) {
       worst_instant_frames = std::max(
           {worst_instant_frames, std::abs(m.takeoff_time_s - truth.takeoff_time_s) * spec.fps,
            std::abs(m.landing_time_s - truth.landing_time_s) * spec.fps});
-      worst_speed = std::max(worst_speed, (m.takeoff_velocity_mps - truth.takeoff_velocity_mps).norm());
-      worst_angle_deg = std::max(worst_angle_deg,
-                                 std::abs(m.takeoff_angle_rad - AngleOf(truth.takeoff_velocity_mps)) * kRadToDeg);
+      worst_speed =
+          std::max(worst_speed, (m.takeoff_velocity_mps - truth.takeoff_velocity_mps).norm());
+      worst_angle_deg =
+          std::max(worst_angle_deg,
+                   std::abs(m.takeoff_angle_rad - AngleOf(truth.takeoff_velocity_mps)) * kRadToDeg);
       worst_height = std::max(worst_height, std::abs(m.height_m - truth.height_m));
       worst_distance = std::max(worst_distance, std::abs(m.distance_m - truth.distance_m));
       ASSERT_LE(std::abs(m.takeoff_frame - truth.takeoff_frame), 1);
@@ -146,10 +148,10 @@ TEST(MeasureJumps, StaysWithinToleranceWithNoise) {
     EXPECT_LT(worst_angle_deg, 2.0 * scale + 0.2) << "noise " << noise_m;
     EXPECT_LT(worst_height, 0.02 * scale + 0.002) << "noise " << noise_m;
     EXPECT_LT(worst_distance, 0.03 * scale + 0.003) << "noise " << noise_m;
-    std::printf("noise %.3f m: worst instant %.3f frames, speed %.4f m/s, angle %.3f deg, "
-                "height %.4f m, distance %.4f m\n",
-                noise_m, worst_instant_frames, worst_speed, worst_angle_deg, worst_height,
-                worst_distance);
+    std::printf(
+        "noise %.3f m: worst instant %.3f frames, speed %.4f m/s, angle %.3f deg, "
+        "height %.4f m, distance %.4f m\n",
+        noise_m, worst_instant_frames, worst_speed, worst_angle_deg, worst_height, worst_distance);
   }
 }
 
@@ -164,8 +166,9 @@ TEST(MeasureJumps, TwoJumpsGiveTwoEntries) {
   for (int j = 0; j < 2; ++j) {
     EXPECT_EQ(analysis.jumps[j].takeoff_frame, synthetic.truth[j].takeoff_frame);
     EXPECT_EQ(analysis.jumps[j].landing_frame, synthetic.truth[j].landing_frame);
-    EXPECT_LT((analysis.jumps[j].takeoff_velocity_mps - synthetic.truth[j].takeoff_velocity_mps).norm(),
-              1e-3);
+    EXPECT_LT(
+        (analysis.jumps[j].takeoff_velocity_mps - synthetic.truth[j].takeoff_velocity_mps).norm(),
+        1e-3);
   }
   EXPECT_LT(analysis.jumps[0].end_frame, analysis.jumps[1].start_frame);
 }

@@ -22,7 +22,7 @@ TEST(LabelPhases, FollowsStandCrouchTakeoffFlightLandingStand) {
     const double fps = spec.fps;
     EXPECT_NEAR(analysis.phases.standing_com_height_m, spec.standing_com_m, 0.01);
     // The phases come in this order, each at least once, with nothing else between.
-    const std::vector<Phase> expected = {Phase::kStand, Phase::kCrouch, Phase::kTakeoff,
+    const std::vector<Phase> expected = {Phase::kStand,  Phase::kCrouch,  Phase::kTakeoff,
                                          Phase::kFlight, Phase::kLanding, Phase::kStand};
     std::vector<Phase> runs;
     for (const Phase p : phases) {

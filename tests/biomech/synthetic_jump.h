@@ -6,15 +6,14 @@
 // flight (optionally split, shortened, rotated); the COM follows smooth
 // Hermite curves on the floor and the exact parabola in the air.
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "takeoff/motion/body_sample.h"
 
@@ -31,24 +30,24 @@ struct SyntheticJumpSpec {
   double extension_m = 0.05;     // COM at take-off above standing height
   Eigen::Vector3d takeoff_velocity_mps = Eigen::Vector3d(0.8, 0.6, 2.8);
   double landing_shortening_m = 0.0;  // legs drawn up by this at touch-down (h1 = h0 - it)
-  double somersault_rad = 0.0;   // in flight, + = backward, at a constant rate
-  double twist_rad = 0.0;        // in flight, + = to the left, at a constant rate
-  double split_rad = 0.0;        // peak angle between the thighs, mid-flight
-  double absorb_s = 0.3;         // landing: COM down to its low point
-  double absorb_depth_m = 0.2;   // landing low point below standing height
-  double recover_s = 0.4;        // back up to standing
+  double somersault_rad = 0.0;        // in flight, + = backward, at a constant rate
+  double twist_rad = 0.0;             // in flight, + = to the left, at a constant rate
+  double split_rad = 0.0;             // peak angle between the thighs, mid-flight
+  double absorb_s = 0.3;              // landing: COM down to its low point
+  double absorb_depth_m = 0.2;        // landing low point below standing height
+  double recover_s = 0.4;             // back up to standing
 };
 
 // Series-wide settings.
 struct SyntheticSeriesSpec {
   double fps = 60.0;
   double standing_com_m = 1.0;
-  double facing_yaw_rad = 0.3;          // athlete's forward is world x turned by this about z
+  double facing_yaw_rad = 0.3;  // athlete's forward is world x turned by this about z
   Eigen::Vector2d start_xy = Eigen::Vector2d(0.2, 4.0);
   double stand_after_s = 0.6;
-  double noise_m = 0.0;                 // Gaussian noise on keypoints and COM
+  double noise_m = 0.0;  // Gaussian noise on keypoints and COM
   unsigned seed = 1;
-  bool provide_orientation = false;     // fill world_from_body (else derived from keypoints)
+  bool provide_orientation = false;  // fill world_from_body (else derived from keypoints)
   std::vector<SyntheticJumpSpec> jumps = {SyntheticJumpSpec{}};
 };
 
@@ -117,10 +116,10 @@ inline SyntheticSeries MakeSyntheticSeries(const SyntheticSeriesSpec& spec) {
   struct Segment {
     SyntheticJumpSpec jump;
     double t_crouch, t_low, t_takeoff, t_land, t_absorbed, t_recovered;
-    Eigen::Vector3d com_start;        // standing COM before the jump
-    Eigen::Vector3d com_takeoff;      // COM at take-off
-    Eigen::Vector3d com_land;         // COM at landing
-    std::array<Eigen::Vector3d, 4> feet_before, feet_after;  // world foot points
+    Eigen::Vector3d com_start;                                  // standing COM before the jump
+    Eigen::Vector3d com_takeoff;                                // COM at take-off
+    Eigen::Vector3d com_land;                                   // COM at landing
+    std::array<Eigen::Vector3d, 4> feet_before, feet_after;     // world foot points
     std::array<Eigen::Vector3d, kNumKeypoints> flight_offsets;  // body frame, from COM
     double push_dx_fraction = 0.5;
   };
@@ -138,8 +137,8 @@ inline SyntheticSeries MakeSyntheticSeries(const SyntheticSeriesSpec& spec) {
     s.com_start = com;
     for (int f = 0; f < 4; ++f) s.feet_before[f] = com + world_from_facing * tmpl[feet_ids[f]];
     const Eigen::Vector3d v = j.takeoff_velocity_mps;
-    s.com_takeoff = com + Eigen::Vector3d(0.5 * v.x() * j.push_s, 0.5 * v.y() * j.push_s,
-                                          j.extension_m);
+    s.com_takeoff =
+        com + Eigen::Vector3d(0.5 * v.x() * j.push_s, 0.5 * v.y() * j.push_s, j.extension_m);
     const double h0 = s.com_takeoff.z();
     const double h1 = h0 - j.landing_shortening_m;
     const double flight = (v.z() + std::sqrt(v.z() * v.z() + 2 * kG * (h0 - h1))) / kG;
@@ -151,7 +150,8 @@ inline SyntheticSeries MakeSyntheticSeries(const SyntheticSeriesSpec& spec) {
       s.flight_offsets[feet_ids[f]] = facing_from_world * (s.feet_before[f] - s.com_takeoff);
     }
     // Knees between hip and ankle, in the hip's sagittal plane.
-    for (const auto& [knee, hip, ankle] : {std::array<int, 3>{2, 1, 3}, std::array<int, 3>{6, 5, 7}}) {
+    for (const auto& [knee, hip, ankle] :
+         {std::array<int, 3>{2, 1, 3}, std::array<int, 3>{6, 5, 7}}) {
       const Eigen::Vector3d mid = 0.5 * (s.flight_offsets[hip] + s.flight_offsets[ankle]);
       s.flight_offsets[knee] = Eigen::Vector3d(mid.x() + 0.03, s.flight_offsets[hip].y(), mid.z());
     }
@@ -285,8 +285,10 @@ inline SyntheticSeries MakeSyntheticSeries(const SyntheticSeriesSpec& spec) {
         sample.keypoints_in_world[k] = c + world_from_facing * tmpl[k];
       }
       for (int f = 0; f < 4; ++f) sample.keypoints_in_world[feet_ids[f]] = feet[f];
-      for (const auto& [knee, hip, ankle] : {std::array<int, 3>{2, 1, 3}, std::array<int, 3>{6, 5, 7}}) {
-        const Eigen::Vector3d mid = 0.5 * (sample.keypoints_in_world[hip] + sample.keypoints_in_world[ankle]);
+      for (const auto& [knee, hip, ankle] :
+           {std::array<int, 3>{2, 1, 3}, std::array<int, 3>{6, 5, 7}}) {
+        const Eigen::Vector3d mid =
+            0.5 * (sample.keypoints_in_world[hip] + sample.keypoints_in_world[ankle]);
         sample.keypoints_in_world[knee] = mid + world_from_facing * Eigen::Vector3d(0.03, 0.0, 0.0);
       }
     }

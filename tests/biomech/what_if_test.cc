@@ -73,7 +73,8 @@ TEST(AnalyzeWhatIf, TradeoffOptimumIsLowerThanTheConstantSpeedOne) {
     const WhatIfAnalysis w = AnalyzeWhatIf(c, JumpGoal::kDistance, {});
     ASSERT_LT(w.distance_optimum_tradeoff_rad, w.distance_optimum_same_speed_rad - 1e-3);
     ASSERT_LT(w.height_optimum_tradeoff_rad, w.height_optimum_same_speed_rad - 1e-3);
-    ASSERT_GE(w.best_for_goal.distance_m, PredictFlight(c.speed_mps, c.angle_rad, 1.0, c.landing_height_m).distance_m - 1e-9);
+    ASSERT_GE(w.best_for_goal.distance_m,
+              PredictFlight(c.speed_mps, c.angle_rad, 1.0, c.landing_height_m).distance_m - 1e-9);
   }
   // Without a speed loss the two coincide.
   WhatIfOptions no_loss;

@@ -98,10 +98,9 @@ TEST(CausalDifferentiator, LostFrameClearsTheHistory) {
 TEST(CausalDifferentiator, RejectsBadOptions) {
   EXPECT_THROW(CausalDifferentiator({.history_frames = 2, .polynomial_order = 2}, 1, 30.0),
                InvalidOptions);
-  EXPECT_THROW(
-      CausalDifferentiator({.history_frames = 4, .polynomial_order = 1, .delay_frames = 4}, 1,
-                           30.0),
-      InvalidOptions);
+  EXPECT_THROW(CausalDifferentiator({.history_frames = 4, .polynomial_order = 1, .delay_frames = 4},
+                                    1, 30.0),
+               InvalidOptions);
   EXPECT_THROW(CausalDifferentiator({}, 0, 30.0), InvalidOptions);
 }
 

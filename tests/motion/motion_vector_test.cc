@@ -14,8 +14,7 @@ constexpr double kG = 9.81;
 
 // A rigid body spinning about world y at `spin_radps` while its COM flies a
 // ballistic arc; keypoints are body-fixed offsets from the COM.
-BodySeries SpinningBallisticSeries(int num_frames, double fps, double spin_radps,
-                                   int num_angles) {
+BodySeries SpinningBallisticSeries(int num_frames, double fps, double spin_radps, int num_angles) {
   BodySeries series;
   series.fps = fps;
   series.joint_angles_rad = Eigen::MatrixXd::Zero(num_angles, num_frames);
@@ -56,7 +55,8 @@ TEST(ComputeMotionSeries, UnwrapsOrientationThroughARepeatedSomersault) {
   const double fps = 60.0;
   const double spin_radps = 12.0;  // well over 2π during the series
   const BodySeries series = SpinningBallisticSeries(90, fps, spin_radps, 32);
-  const MotionSeries motion = ComputeMotionSeries(series, {.half_window = 3, .polynomial_order = 2});
+  const MotionSeries motion =
+      ComputeMotionSeries(series, {.half_window = 3, .polynomial_order = 2});
   const MotionVectorLayout& layout = motion.layout;
   ASSERT_EQ(layout.num_joint_angles(), 32);
   const SignalDerivatives& d = motion.derivatives;
@@ -79,7 +79,8 @@ TEST(ComputeMotionSeries, LostFramesHaveNoVector) {
   BodySeries series = SpinningBallisticSeries(30, 30.0, 2.0, 0);
   series.samples[10].valid = false;
   series.samples[10].com_in_world.setConstant(std::nan(""));
-  const MotionSeries motion = ComputeMotionSeries(series, {.half_window = 2, .polynomial_order = 2});
+  const MotionSeries motion =
+      ComputeMotionSeries(series, {.half_window = 2, .polynomial_order = 2});
   EXPECT_FALSE(motion.derivatives.valid[10]);
   EXPECT_TRUE(motion.derivatives.value.allFinite());
   EXPECT_NEAR(motion.derivatives.second(motion.layout.Com() + 2, 9), -kG, 1e-6);

@@ -24,14 +24,14 @@ struct JumpAnalysisOptions {
 
 // Result and summary of AnalyzeJumps().
 struct JumpAnalysis {
-  bool success = false;          // false only when no frame was valid
-  std::string message;           // one line: what was found, or why nothing was
-  int num_frames = 0;            // frames in the series
-  int num_valid_frames = 0;      // frames that were not lost
-  FootContactSeries contact;     // per-frame contact
-  PhaseLabels phases;            // per-frame phases
+  bool success = false;            // false only when no frame was valid
+  std::string message;             // one line: what was found, or why nothing was
+  int num_frames = 0;              // frames in the series
+  int num_valid_frames = 0;        // frames that were not lost
+  FootContactSeries contact;       // per-frame contact
+  PhaseLabels phases;              // per-frame phases
   std::vector<JumpMetrics> jumps;  // in time order
-  double elapsed_s = 0.0;        // wall time of the analysis
+  double elapsed_s = 0.0;          // wall time of the analysis
 };
 
 // Runs contact detection, jump measurement and phase labelling. Throws

@@ -67,7 +67,8 @@ BallisticFit FitBallistic(const std::vector<double>& times_s,
   fit.position_m = mean_y / n;
   fit.velocity_mps = sum_dty / sum_dt2;
   double sum_squares = 0.0;
-  for (int i = 0; i < n; ++i) sum_squares += (positions_m[i] - fit.PositionAt(times_s[i])).squaredNorm();
+  for (int i = 0; i < n; ++i)
+    sum_squares += (positions_m[i] - fit.PositionAt(times_s[i])).squaredNorm();
   fit.rms_residual_m = std::sqrt(sum_squares / n);
   return fit;
 }

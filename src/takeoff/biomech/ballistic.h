@@ -6,10 +6,9 @@
 // neglected), so fitting all flight frames averages the measurement noise
 // without biasing the result.
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace takeoff {
 
@@ -18,12 +17,12 @@ inline constexpr double kStandardGravityMps2 = 9.81;
 
 // A fitted ballistic trajectory.
 struct BallisticFit {
-  double reference_time_s = 0.0;                         // t_r, the mean sample time
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // position at t_r
+  double reference_time_s = 0.0;                           // t_r, the mean sample time
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    // position at t_r
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();  // velocity at t_r
-  double gravity_mps2 = kStandardGravityMps2;            // g used
-  double rms_residual_m = 0.0;                           // RMS 3D distance of samples to the fit
-  int num_samples = 0;                                   // samples fitted
+  double gravity_mps2 = kStandardGravityMps2;              // g used
+  double rms_residual_m = 0.0;                             // RMS 3D distance of samples to the fit
+  int num_samples = 0;                                     // samples fitted
 
   // Position at time t.
   Eigen::Vector3d PositionAt(double time_s) const;

@@ -41,7 +41,8 @@ FootContactSeries DetectFootContact(const BodySeries& series, const FootContactO
     std::nth_element(values.begin(), values.begin() + rank, values.end());
     result.reference_height_m[k] = values[rank];
   }
-  const SignalDerivatives smooth = SavitzkyGolayFilter(options.smoothing).Apply(heights, valid, series.fps);
+  const SignalDerivatives smooth =
+      SavitzkyGolayFilter(options.smoothing).Apply(heights, valid, series.fps);
 
   for (int f = 0; f < num_frames; ++f) {
     if (!valid[f]) continue;
@@ -53,8 +54,8 @@ FootContactSeries DetectFootContact(const BodySeries& series, const FootContactO
     for (int k = 0; k < 4; ++k) {
       clearance[k] = smooth.value(k, f) - result.reference_height_m[k];
       const double speed = smooth.first_valid[f] ? std::abs(smooth.first(k, f)) : 0.0;
-      down[k] = clearance[k] < options.clearance_threshold_m &&
-                speed < options.max_vertical_speed_mps;
+      down[k] =
+          clearance[k] < options.clearance_threshold_m && speed < options.max_vertical_speed_mps;
       c.raw_clearance_m = std::min(c.raw_clearance_m, heights(k, f) - result.reference_height_m[k]);
     }
     c.left = down[0] || down[1];

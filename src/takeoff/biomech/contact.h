@@ -30,12 +30,12 @@ struct FootContactOptions {
 
 // One frame's contact state.
 struct FootContact {
-  bool valid = false;               // the frame was valid; the fields below are set only then
-  bool left = false;                // left foot on the floor
-  bool right = false;               // right foot on the floor
-  double left_clearance_m = 0.0;    // smaller smoothed clearance of left ankle and toe
-  double right_clearance_m = 0.0;   // same for the right foot
-  double raw_clearance_m = 0.0;     // smallest unsmoothed clearance of the four foot keypoints
+  bool valid = false;              // the frame was valid; the fields below are set only then
+  bool left = false;               // left foot on the floor
+  bool right = false;              // right foot on the floor
+  double left_clearance_m = 0.0;   // smaller smoothed clearance of left ankle and toe
+  double right_clearance_m = 0.0;  // same for the right foot
+  double raw_clearance_m = 0.0;    // smallest unsmoothed clearance of the four foot keypoints
   // Whether any foot is on the floor.
   bool any() const { return left || right; }
 };
@@ -46,9 +46,9 @@ inline constexpr std::array<Keypoint, 4> kFootKeypoints = {
 
 // Contact states of a whole series.
 struct FootContactSeries {
-  std::vector<FootContact> frames;                  // one per frame
-  std::array<double, 4> reference_height_m{};       // standing heights of kFootKeypoints
-  double clearance_threshold_m = 0.0;               // the threshold used
+  std::vector<FootContact> frames;             // one per frame
+  std::array<double, 4> reference_height_m{};  // standing heights of kFootKeypoints
+  double clearance_threshold_m = 0.0;          // the threshold used
   // Clearance of foot keypoint `k` (index into kFootKeypoints) in `sample`.
   double Clearance(const BodySample& sample, int k) const {
     return sample.at(kFootKeypoints[k]).z() - reference_height_m[k];

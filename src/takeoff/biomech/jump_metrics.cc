@@ -41,7 +41,8 @@ std::optional<double> ParabolaInstant(const BodySeries& series, const FootContac
     if (rising ? t >= apex_time : t <= apex_time) continue;
     const double clearance = c.raw_clearance_m;
     if (clearance < options.liftoff_min_clearance_m) continue;
-    const std::optional<double> instant = fit.TimeAtHeight(fit.PositionAt(t).z() - clearance, rising);
+    const std::optional<double> instant =
+        fit.TimeAtHeight(fit.PositionAt(t).z() - clearance, rising);
     if (!instant) continue;
     if (clearance <= options.liftoff_max_clearance_m) {
       instants.push_back(*instant);
@@ -189,14 +190,14 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
     jump.landing_method =
         landing_instant ? InstantMethod::kFlightParabola : InstantMethod::kThresholdCrossing;
     const int lower = std::max(a - search, previous_landing + 1);
-    double takeoff_time =
-        takeoff_instant ? *takeoff_instant
-                        : ThresholdInstant(series, contact, a - search, fit_frames.front(), true, options);
+    double takeoff_time = takeoff_instant ? *takeoff_instant
+                                          : ThresholdInstant(series, contact, a - search,
+                                                             fit_frames.front(), true, options);
     takeoff_time = std::clamp(takeoff_time, series.samples[std::max(lower, 0)].time_s,
                               series.samples[fit_frames.front()].time_s);
-    double landing_time =
-        landing_instant ? *landing_instant
-                        : ThresholdInstant(series, contact, fit_frames.back(), b + search, false, options);
+    double landing_time = landing_instant ? *landing_instant
+                                          : ThresholdInstant(series, contact, fit_frames.back(),
+                                                             b + search, false, options);
     landing_time = std::clamp(landing_time, series.samples[fit_frames.back()].time_s,
                               series.samples[std::min(b + search, num_frames - 1)].time_s);
     jump.takeoff_time_s = takeoff_time;
@@ -207,8 +208,10 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
     constexpr double kTimeEpsilonS = 1e-9;
     jump.takeoff_frame = std::max(lower, 0);
     for (int k = std::max(lower, 0); k < num_frames; ++k) {
-      if (series.samples[k].time_s <= takeoff_time + kTimeEpsilonS) jump.takeoff_frame = k;
-      else break;
+      if (series.samples[k].time_s <= takeoff_time + kTimeEpsilonS)
+        jump.takeoff_frame = k;
+      else
+        break;
     }
     jump.landing_frame = b;
     for (int k = fit_frames.back(); k < num_frames; ++k) {

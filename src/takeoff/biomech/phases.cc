@@ -10,13 +10,20 @@ namespace takeoff {
 
 std::string_view PhaseName(Phase phase) {
   switch (phase) {
-    case Phase::kStand: return "stand";
-    case Phase::kApproach: return "approach";
-    case Phase::kCrouch: return "crouch";
-    case Phase::kTakeoff: return "takeoff";
-    case Phase::kFlight: return "flight";
-    case Phase::kLanding: return "landing";
-    case Phase::kOther: return "other";
+    case Phase::kStand:
+      return "stand";
+    case Phase::kApproach:
+      return "approach";
+    case Phase::kCrouch:
+      return "crouch";
+    case Phase::kTakeoff:
+      return "takeoff";
+    case Phase::kFlight:
+      return "flight";
+    case Phase::kLanding:
+      return "landing";
+    case Phase::kOther:
+      return "other";
   }
   return "other";
 }
@@ -39,7 +46,8 @@ PhaseLabels LabelPhases(const BodySeries& series, const FootContactSeries& conta
   TAKEOFF_CHECK(jumps != nullptr);
   const int num_frames = series.size();
   CheckOption(static_cast<int>(contact.frames.size()) == num_frames, "contact.frames.size()",
-              static_cast<double>(contact.frames.size()), "contact.frames.size() == number of frames");
+              static_cast<double>(contact.frames.size()),
+              "contact.frames.size() == number of frames");
   PhaseLabels labels;
   labels.phases.assign(num_frames, Phase::kOther);
   if (num_frames == 0) return labels;
@@ -84,7 +92,8 @@ PhaseLabels LabelPhases(const BodySeries& series, const FootContactSeries& conta
   // (each limited by the next start).
   int previous_landing = -1;
   for (JumpMetrics& jump : *jumps) {
-    const int earliest = std::max({previous_landing + 1, jump.takeoff_frame - max_crouch_frames, 0});
+    const int earliest =
+        std::max({previous_landing + 1, jump.takeoff_frame - max_crouch_frames, 0});
     int lowest = jump.takeoff_frame;
     for (int f = jump.takeoff_frame; f >= earliest; --f) {
       if (valid[f] && (!valid[lowest] || z(f) < z(lowest))) lowest = f;
@@ -111,9 +120,9 @@ PhaseLabels LabelPhases(const BodySeries& series, const FootContactSeries& conta
   }
   for (size_t j = 0; j < jumps->size(); ++j) {
     JumpMetrics& jump = (*jumps)[j];
-    const int limit = std::min(
-        {j + 1 < jumps->size() ? (*jumps)[j + 1].start_frame - 1 : num_frames - 1,
-         jump.landing_frame + max_landing_frames, num_frames - 1});
+    const int limit =
+        std::min({j + 1 < jumps->size() ? (*jumps)[j + 1].start_frame - 1 : num_frames - 1,
+                  jump.landing_frame + max_landing_frames, num_frames - 1});
     int end = jump.landing_frame;
     bool passed_lowest = false;
     for (int f = jump.landing_frame; f <= limit; ++f) {

@@ -47,8 +47,8 @@ struct PhaseOptions {
 
 // Per-frame phases and the standing COM height they used.
 struct PhaseLabels {
-  std::vector<Phase> phases;          // one per frame
-  double standing_com_height_m = 0.0; // reference for crouch and landing
+  std::vector<Phase> phases;           // one per frame
+  double standing_com_height_m = 0.0;  // reference for crouch and landing
 };
 
 // Labels every frame and fills start_frame/end_frame of `jumps` (in time

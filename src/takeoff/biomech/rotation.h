@@ -39,11 +39,11 @@ Eigen::Matrix3d WorldFromSomersaultReference(const Eigen::Quaterniond& world_fro
 
 // Rotation over frames [first_frame, last_frame] of a series.
 struct FlightRotation {
-  double somersault_rad = 0.0;  // signed, + = backward
-  double twist_rad = 0.0;       // signed, + = to the athlete's left
+  double somersault_rad = 0.0;    // signed, + = backward
+  double twist_rad = 0.0;         // signed, + = to the athlete's left
   double max_abs_tilt_rad = 0.0;  // largest |tilt| seen
-  int num_frames_used = 0;      // valid frames with an orientation
-  bool complete = false;        // both end frames were usable
+  int num_frames_used = 0;        // valid frames with an orientation
+  bool complete = false;          // both end frames were usable
 };
 
 // Measures the somersault and twist between the first and last usable frame

@@ -18,7 +18,8 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // Score of an outcome for a goal; -inf when it does not land.
 double Score(const FlightOutcome& outcome, JumpGoal goal) {
   switch (goal) {
-    case JumpGoal::kHeight: return outcome.height_m;
+    case JumpGoal::kHeight:
+      return outcome.height_m;
     case JumpGoal::kDistance:
       return outcome.lands ? outcome.distance_m : -std::numeric_limits<double>::infinity();
     case JumpGoal::kRotationTime:
@@ -106,7 +107,8 @@ FlightOutcome PredictFlight(double speed_mps, double angle_rad, double takeoff_h
 
 double OptimumDistanceAngle(double speed_mps, double takeoff_height_m, double landing_height_m,
                             double gravity_mps2) {
-  const double q = speed_mps * speed_mps + 2.0 * gravity_mps2 * (takeoff_height_m - landing_height_m);
+  const double q =
+      speed_mps * speed_mps + 2.0 * gravity_mps2 * (takeoff_height_m - landing_height_m);
   if (q <= 0.0) return kHalfPi;
   return std::atan2(speed_mps, std::sqrt(q));
 }
@@ -177,36 +179,42 @@ WhatIfAnalysis AnalyzeWhatIf(const TakeoffConditions& measured, JumpGoal goal,
       const double gain_cm = 100.0 * (best.height_m - now.height_m);
       result.advice =
           gain_cm < 1.0
-              ? Format("Your take-off angle of %.0f° is already the best for height: no other "
-                       "angle gains 1 cm at the speed you can reach there.",
-                       now_deg, 0.0, 0.0)
-              : Format("At %.0f° with the speed you could keep there (%.1f m/s) you would have "
-                       "gone %.0f cm higher.",
-                       best_deg, best.speed_mps, gain_cm);
+              ? Format(
+                    "Your take-off angle of %.0f° is already the best for height: no other "
+                    "angle gains 1 cm at the speed you can reach there.",
+                    now_deg, 0.0, 0.0)
+              : Format(
+                    "At %.0f° with the speed you could keep there (%.1f m/s) you would have "
+                    "gone %.0f cm higher.",
+                    best_deg, best.speed_mps, gain_cm);
       break;
     }
     case JumpGoal::kDistance: {
       const double gain_cm = 100.0 * (best.distance_m - now.distance_m);
       result.advice =
           gain_cm < 1.0
-              ? Format("Your take-off angle of %.0f° is already the best for distance: no "
-                       "other angle gains 1 cm at the speed you can reach there.",
-                       now_deg, 0.0, 0.0)
-              : Format("At %.0f° with the speed you could keep there (%.1f m/s) you would have "
-                       "gone %.0f cm further.",
-                       best_deg, best.speed_mps, gain_cm);
+              ? Format(
+                    "Your take-off angle of %.0f° is already the best for distance: no "
+                    "other angle gains 1 cm at the speed you can reach there.",
+                    now_deg, 0.0, 0.0)
+              : Format(
+                    "At %.0f° with the speed you could keep there (%.1f m/s) you would have "
+                    "gone %.0f cm further.",
+                    best_deg, best.speed_mps, gain_cm);
       break;
     }
     case JumpGoal::kRotationTime: {
       const double gain_s = best.flight_time_s - now.flight_time_s;
       result.advice =
           gain_s < 0.01
-              ? Format("Your take-off angle of %.0f° is already the best for time to rotate: no "
-                       "other angle gains 0.01 s in the air at the speed you can reach there.",
-                       now_deg, 0.0, 0.0)
-              : Format("At %.0f° with the speed you could keep there (%.1f m/s) you would have "
-                       "had %.2f s more in the air to rotate.",
-                       best_deg, best.speed_mps, gain_s);
+              ? Format(
+                    "Your take-off angle of %.0f° is already the best for time to rotate: no "
+                    "other angle gains 0.01 s in the air at the speed you can reach there.",
+                    now_deg, 0.0, 0.0)
+              : Format(
+                    "At %.0f° with the speed you could keep there (%.1f m/s) you would have "
+                    "had %.2f s more in the air to rotate.",
+                    best_deg, best.speed_mps, gain_s);
       break;
     }
   }

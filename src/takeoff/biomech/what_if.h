@@ -68,25 +68,25 @@ double OptimumDistanceAngle(double speed_mps, double takeoff_height_m, double la
 // Options of AnalyzeWhatIf().
 struct WhatIfOptions {
   double angle_step_rad = 5.0 * 3.14159265358979323846 / 180.0;  // table step from 0 to 90°; > 0
-  double speed_loss_mps_per_rad = 1.7;  // k of the trade-off model; >= 0
-  double gravity_mps2 = kStandardGravityMps2;  // g; > 0
-  void Check() const;                   // throws InvalidOptions naming the field
+  double speed_loss_mps_per_rad = 1.7;                           // k of the trade-off model; >= 0
+  double gravity_mps2 = kStandardGravityMps2;                    // g; > 0
+  void Check() const;  // throws InvalidOptions naming the field
 };
 
 // The what-if analysis of one take-off.
 struct WhatIfAnalysis {
-  TakeoffConditions measured;            // the input
-  JumpGoal goal = JumpGoal::kHeight;     // the goal the advice serves
-  FlightOutcome measured_outcome;        // predicted at the measured angle and speed
-  std::vector<FlightOutcome> same_speed;     // table angles and the measured one, ascending
-  std::vector<FlightOutcome> with_tradeoff;  // same angles, speed from the trade-off model
-  double distance_optimum_same_speed_rad = 0.0;  // closed form
-  double height_optimum_same_speed_rad = 0.0;    // π/2
-  double distance_optimum_tradeoff_rad = 0.0;    // numeric
-  double height_optimum_tradeoff_rad = 0.0;      // numeric
-  double flight_time_optimum_tradeoff_rad = 0.0; // numeric
-  FlightOutcome best_for_goal;           // trade-off model at its optimum for `goal`
-  std::string advice;                    // one sentence
+  TakeoffConditions measured;                     // the input
+  JumpGoal goal = JumpGoal::kHeight;              // the goal the advice serves
+  FlightOutcome measured_outcome;                 // predicted at the measured angle and speed
+  std::vector<FlightOutcome> same_speed;          // table angles and the measured one, ascending
+  std::vector<FlightOutcome> with_tradeoff;       // same angles, speed from the trade-off model
+  double distance_optimum_same_speed_rad = 0.0;   // closed form
+  double height_optimum_same_speed_rad = 0.0;     // π/2
+  double distance_optimum_tradeoff_rad = 0.0;     // numeric
+  double height_optimum_tradeoff_rad = 0.0;       // numeric
+  double flight_time_optimum_tradeoff_rad = 0.0;  // numeric
+  FlightOutcome best_for_goal;                    // trade-off model at its optimum for `goal`
+  std::string advice;                             // one sentence
 };
 
 // The what-if analysis for `goal`. Throws InvalidOptions on bad options or

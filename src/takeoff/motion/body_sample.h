@@ -8,12 +8,11 @@
 // metres and seconds. Body frame: x forward (the way the athlete faces),
 // y to the athlete's left, z up the trunk (pelvis → neck); origin irrelevant.
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 namespace takeoff {
 

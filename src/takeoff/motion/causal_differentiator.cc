@@ -9,8 +9,7 @@
 namespace takeoff {
 
 void CausalDifferentiator::Options::Check() const {
-  CheckOption(polynomial_order >= 0, "polynomial_order", polynomial_order,
-              "polynomial_order >= 0");
+  CheckOption(polynomial_order >= 0, "polynomial_order", polynomial_order, "polynomial_order >= 0");
   CheckOption(history_frames > polynomial_order, "history_frames", history_frames,
               "history_frames > polynomial_order");
   CheckOption(delay_frames >= 0, "delay_frames", delay_frames, "delay_frames >= 0");

@@ -12,9 +12,8 @@
 // invalid frame clears the history: nothing is differentiated across a gap.
 // Storage is allocated once, at construction; Update() does not allocate.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace takeoff {
 
@@ -22,10 +21,10 @@ namespace takeoff {
 class CausalDifferentiator {
  public:
   struct Options {
-    int history_frames = 8;   // samples fitted; > polynomial_order
-    int polynomial_order = 2; // fitted degree; >= 0
-    int delay_frames = 0;     // evaluation point before the newest sample; < history_frames
-    void Check() const;       // throws InvalidOptions naming the field
+    int history_frames = 8;    // samples fitted; > polynomial_order
+    int polynomial_order = 2;  // fitted degree; >= 0
+    int delay_frames = 0;      // evaluation point before the newest sample; < history_frames
+    void Check() const;        // throws InvalidOptions naming the field
   };
 
   // `num_channels` values per frame, sampled at `fps`.

@@ -47,10 +47,8 @@ Eigen::Vector3d RotationVectorNear(const Eigen::Quaterniond& q,
 
 }  // namespace
 
-MotionVectorLayout::MotionVectorLayout(int num_joint_angles)
-    : num_joint_angles_(num_joint_angles) {
-  CheckOption(num_joint_angles >= 0, "num_joint_angles", num_joint_angles,
-              "num_joint_angles >= 0");
+MotionVectorLayout::MotionVectorLayout(int num_joint_angles) : num_joint_angles_(num_joint_angles) {
+  CheckOption(num_joint_angles >= 0, "num_joint_angles", num_joint_angles, "num_joint_angles >= 0");
 }
 
 MotionVectorBuilder::MotionVectorBuilder(const MotionVectorLayout& layout) : layout_(layout) {}
@@ -73,7 +71,8 @@ bool MotionVectorBuilder::Build(const BodySample& sample,
 
   out.segment(layout_.JointAngles(), layout_.num_joint_angles()) = joint_angles_rad;
   out.segment<3>(layout_.RootPosition()) = sample.at(Keypoint::kPelvis);
-  const Eigen::Vector3d rotation_vector = RotationVectorNear(*world_from_body, last_rotation_vector_);
+  const Eigen::Vector3d rotation_vector =
+      RotationVectorNear(*world_from_body, last_rotation_vector_);
   out.segment<3>(layout_.RootOrientation()) = rotation_vector;
   out.segment<3>(layout_.Com()) = sample.com_in_world;
   double alpha = std::atan2(-axis.y(), axis.z());

@@ -17,10 +17,9 @@
 //                 only for an axis lying along world x.
 // Derivatives of each block are per second and per second².
 
-#include <optional>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "takeoff/motion/body_sample.h"
 #include "takeoff/motion/causal_differentiator.h"
@@ -94,8 +93,7 @@ class LiveMotionVector {
   LiveMotionVector(const MotionVectorLayout& layout, const CausalDifferentiator::Options& options,
                    double fps);
   // Adds the next frame; returns whether it produced a vector.
-  bool Update(const BodySample& sample,
-              const Eigen::Ref<const Eigen::VectorXd>& joint_angles_rad);
+  bool Update(const BodySample& sample, const Eigen::Ref<const Eigen::VectorXd>& joint_angles_rad);
   // The derivatives of the newest vector (see CausalDifferentiator).
   const CausalDifferentiator& differentiator() const { return differentiator_; }
 

@@ -1,9 +1,8 @@
 #include "takeoff/motion/savitzky_golay.h"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <string>
-
-#include <Eigen/QR>
 
 #include "takeoff/core/check.h"
 #include "takeoff/core/error.h"
@@ -12,8 +11,7 @@ namespace takeoff {
 
 void SavitzkyGolayFilter::Options::Check() const {
   CheckOption(half_window > 0, "half_window", half_window, "half_window > 0");
-  CheckOption(polynomial_order >= 0, "polynomial_order", polynomial_order,
-              "polynomial_order >= 0");
+  CheckOption(polynomial_order >= 0, "polynomial_order", polynomial_order, "polynomial_order >= 0");
   CheckOption(polynomial_order <= 2 * half_window, "polynomial_order", polynomial_order,
               "polynomial_order <= 2 * half_window");
 }
@@ -40,8 +38,8 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> SavitzkyGolayFilter::Weights(int window
     }
   }
   // Row k of the pseudo-inverse maps samples to the k-th coefficient.
-  const Eigen::MatrixXd pseudo_inverse = vandermonde.colPivHouseholderQr().solve(
-      Eigen::MatrixXd::Identity(window_size, window_size));
+  const Eigen::MatrixXd pseudo_inverse =
+      vandermonde.colPivHouseholderQr().solve(Eigen::MatrixXd::Identity(window_size, window_size));
   Eigen::Matrix<double, 3, Eigen::Dynamic> weights =
       Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, window_size);
   weights.row(0) = pseudo_inverse.row(0);
@@ -83,8 +81,7 @@ SignalDerivatives SavitzkyGolayFilter::Apply(const Eigen::MatrixXd& samples,
     const int order = std::min(options_.polynomial_order, size - 1);
     for (int frame = run_begin; frame < run_end; ++frame) {
       // Window start: centred where possible, slid inwards at the run's ends.
-      const int start =
-          std::clamp(frame - options_.half_window, run_begin, run_end - size);
+      const int start = std::clamp(frame - options_.half_window, run_begin, run_end - size);
       const int eval_index = frame - start;
       const Eigen::Matrix<double, 3, Eigen::Dynamic>* weights = nullptr;
       if (size == window && eval_index == options_.half_window &&

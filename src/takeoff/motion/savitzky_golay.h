@@ -14,22 +14,21 @@
 // the order lowered to fit; a derivative the lowered order cannot express is
 // marked unavailable instead of being set to zero silently.
 
+#include <Eigen/Core>
 #include <map>
 #include <tuple>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace takeoff {
 
 // Smoothed samples and their derivatives; columns are frames, rows channels.
 struct SignalDerivatives {
-  Eigen::MatrixXd value;            // smoothed signal, channel units
-  Eigen::MatrixXd first;            // d/dt, units per second
-  Eigen::MatrixXd second;           // d²/dt², units per second²
-  std::vector<bool> valid;          // frame was valid in the input (value is set)
-  std::vector<bool> first_valid;    // `first` is available at this frame
-  std::vector<bool> second_valid;   // `second` is available at this frame
+  Eigen::MatrixXd value;           // smoothed signal, channel units
+  Eigen::MatrixXd first;           // d/dt, units per second
+  Eigen::MatrixXd second;          // d²/dt², units per second²
+  std::vector<bool> valid;         // frame was valid in the input (value is set)
+  std::vector<bool> first_valid;   // `first` is available at this frame
+  std::vector<bool> second_valid;  // `second` is available at this frame
 };
 
 // Offline smoothing differentiator; immutable after construction, thread-safe.
