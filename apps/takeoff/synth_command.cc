@@ -1,6 +1,7 @@
 // `takeoff synth`: renders a synthetic clip with exact ground truth.
 
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "commands.h"
@@ -22,6 +23,9 @@ struct SynthFlags {
   std::string view = "side";
   int blur_samples = 3;
   bool no_masks = false;
+  std::string bvh;
+  int from = 1;
+  int to = -1;
 };
 
 // Parses WIDTHxHEIGHT.
@@ -37,8 +41,12 @@ void ParseSize(const std::string& text, int* width, int* height) {
 
 int RunSynth(const SynthFlags& flags, const GlobalFlags& global) {
   synth::ClipOptions options;
-  const auto skill = io::ParseSkill(flags.skill);
-  if (!skill || *skill == io::Skill::kUnknown) {
+  if (flags.skill.empty() && flags.bvh.empty()) {
+    throw UsageError("--skill is required (or --bvh FILE for real motion)");
+  }
+  const auto skill = flags.skill.empty() ? std::optional<io::Skill>(io::Skill::kUnknown)
+                                         : io::ParseSkill(flags.skill);
+  if (!skill || (*skill == io::Skill::kUnknown && flags.bvh.empty())) {
     throw UsageError("--skill: unknown skill '" + flags.skill +
                      "' (one of straight_jump, tuck_jump, pike_jump, straddle_jump, split_leap, "
                      "standing_long_jump, back_tuck_salto, flic_flac, twisting_salto)");
@@ -58,6 +66,12 @@ int RunSynth(const SynthFlags& flags, const GlobalFlags& global) {
   options.view = *view;
   options.blur_samples = flags.blur_samples;
   options.write_masks = !flags.no_masks;
+  if (!flags.bvh.empty() && flags.athlete_height != 0.0) {
+    throw UsageError("--athlete-height cannot be combined with --bvh (the actor's own stature is used)");
+  }
+  options.bvh_path = flags.bvh;
+  options.bvh_from = flags.from;
+  options.bvh_to = flags.to;
   const synth::ClipSummary summary = synth::WriteClip(options, flags.out);
   if (!global.quiet) {
     std::fprintf(stderr, "%s (%.1f s of video, rendered at %.0f fps)\n", summary.message.c_str(),
@@ -72,7 +86,8 @@ Subcommand AddSynthCommand(CLI::App& parent, const GlobalFlags& global) {
   auto flags = std::make_shared<SynthFlags>();
   CLI::App* app = parent.add_subcommand(
       "synth", "Render a synthetic clip with exact ground truth (clip.mp4, camera.json, truth.json, masks/)");
-  app->add_option("--skill", flags->skill, "Skill to perform (formats.md vocabulary)")->required();
+  app->add_option("--skill", flags->skill,
+                  "Skill to perform (formats.md vocabulary); with --bvh, the label of the take");
   app->add_option("--seed", flags->seed, "Random seed: the same seed gives the same clip");
   app->add_option("--out", flags->out, "Output folder")->required();
   app->add_option("--size", flags->size, "Image size WIDTHxHEIGHT (default 320x240)");
@@ -84,6 +99,10 @@ Subcommand AddSynthCommand(CLI::App& parent, const GlobalFlags& global) {
   app->add_option("--view", flags->view, "side, oblique or front (default side)");
   app->add_option("--blur-samples", flags->blur_samples, "Sub-frames per frame for motion blur (default 3)");
   app->add_flag("--no-masks", flags->no_masks, "Do not write masks/");
+  app->add_option("--bvh", flags->bvh, "Drive the athlete with real motion capture (BVH, CMU joint names)");
+  app->add_option("--from", flags->from, "First BVH frame (default 1: CMU frame 0 is a T-pose)")
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--to", flags->to, "Last BVH frame, inclusive (default: the last)");
   return {app, [flags, &global] { return RunSynth(*flags, global); }};
 }
 

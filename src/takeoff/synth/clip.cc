@@ -19,7 +19,11 @@
 #include "takeoff/io/atomic_file.h"
 #include "takeoff/io/camera_file.h"
 #include "takeoff/io/video_sink.h"
+#include "takeoff/io/bvh.h"
 #include "takeoff/synth/body_mesh.h"
+#include "takeoff/synth/bvh_motion.h"
+#include "takeoff/synth/captured_motion.h"
+#include "takeoff/synth/clip_motion.h"
 #include "takeoff/synth/raster.h"
 #include "takeoff/synth/skill_motion.h"
 
@@ -224,7 +228,7 @@ class Renderer {
   std::vector<char> shadow_ok_;
 };
 
-io::FrameRecord TruthFrame(int k, double fps, const SkillMotion& motion, const Skeleton& skeleton,
+io::FrameRecord TruthFrame(int k, double fps, const ClipMotion& motion, const Skeleton& skeleton,
                            const MassModel& masses, const Camera& camera) {
   const double t = k / fps;
   const Pose pose = motion.PoseAt(t);
@@ -256,59 +260,6 @@ io::FrameRecord TruthFrame(int k, double fps, const SkillMotion& motion, const S
   return f;
 }
 
-// The jumps entry, from the exact motion.
-io::JumpRecord TruthJump(const SkillMotion& motion, const Skeleton& skeleton, double fps, int frames) {
-  const JumpEvents& e = motion.events();
-  io::JumpRecord jump;
-  jump.skill = motion.parameters().skill;
-  jump.skill_confidence = 1.0;
-  jump.start_frame = static_cast<int64_t>(std::llround(e.start_time * fps));
-  jump.takeoff_frame = static_cast<int64_t>(std::ceil(e.takeoff_time * fps)) - 1;
-  jump.landing_frame = static_cast<int64_t>(std::ceil(e.landing_time * fps));
-  jump.end_frame = std::min<int64_t>(frames - 1, std::llround(e.end_time * fps));
-  jump.takeoff_time_s = e.takeoff_time;
-  jump.landing_time_s = e.landing_time;
-  const double flight = e.landing_time - e.takeoff_time;
-  jump.flight_time_s = flight;
-  const Eigen::Vector3d& v = e.takeoff_velocity;
-  const double horizontal = v.head<2>().norm();
-  jump.takeoff_velocity_mps = v;
-  jump.takeoff_speed_mps = v.norm();
-  jump.takeoff_angle_deg = RadToDeg(std::atan2(v.z(), horizontal));
-  jump.height_m = v.z() * v.z() / (2 * kGravity);
-  jump.height_from_flight_time_m = kGravity * flight * flight / 8;
-  jump.com_peak_height_m = e.takeoff_com.z() + jump.height_m;
-  jump.distance_m = horizontal * flight;
-  const Eigen::Vector2d rotation = motion.RotationAt(e.landing_time) - motion.RotationAt(e.takeoff_time);
-  jump.somersault_deg = RadToDeg(rotation[0]);
-  jump.twist_deg = RadToDeg(rotation[1]);
-  double max_split = 0;
-  for (double t = e.takeoff_time; t < e.landing_time; t += 0.002) {
-    const Keypoints k = KeypointsFromPose(skeleton, motion.PoseAt(t));
-    max_split = std::max(max_split, JointAnglesDegFromKeypoints(k)[static_cast<int>(ReportedAngle::kSplitAngle)]);
-  }
-  jump.max_split_deg = max_split;
-  const Keypoints at_takeoff = KeypointsFromPose(skeleton, motion.PoseAt(e.takeoff_time - 1e-6));
-  jump.base_of_support_at_takeoff_m =
-      (at_takeoff[static_cast<int>(Keypoint::kLeftAnkle)] - at_takeoff[static_cast<int>(Keypoint::kRightAnkle)])
-          .head<2>()
-          .norm();
-  // What-if: the same speed at other angles, landing at the same COM height.
-  const double h0 = e.takeoff_com.z();
-  const double h1 = motion.ComAt(e.landing_time).z();
-  const double speed = v.norm();
-  for (int angle_deg = 0; angle_deg <= 90; angle_deg += 5) {
-    const double a = DegToRad(angle_deg);
-    const double vz = speed * std::sin(a);
-    const double disc = vz * vz + 2 * kGravity * (h0 - h1);
-    if (disc < 0) continue;
-    const double t = (vz + std::sqrt(disc)) / kGravity;
-    jump.what_if.push_back({static_cast<double>(angle_deg), vz * vz / (2 * kGravity),
-                            speed * std::cos(a) * t, t});
-  }
-  return jump;
-}
-
 }  // namespace
 
 void ClipOptions::Check() const {
@@ -321,7 +272,13 @@ void ClipOptions::Check() const {
     CheckOption(*athlete_height_m >= 1.0 && *athlete_height_m <= 2.3, "athlete_height_m",
                 *athlete_height_m, "1.0 <= athlete_height_m <= 2.3");
   }
-  if (skill == io::Skill::kUnknown) throw InvalidOptions("skill = unknown; violated constraint skill is a named skill");
+  if (skill == io::Skill::kUnknown && bvh_path.empty()) {
+    throw InvalidOptions("skill = unknown; violated constraint skill is a named skill (or a BVH file is given)");
+  }
+  if (!bvh_path.empty() && athlete_height_m) {
+    throw InvalidOptions("athlete_height_m is set with a BVH file; violated constraint: the actor's stature is used");
+  }
+  CheckOption(bvh_from >= 0, "bvh_from", bvh_from, "bvh_from >= 0");
 }
 
 std::optional<View> ParseView(const std::string& name) {
@@ -344,10 +301,18 @@ ClipSummary WriteClip(const ClipOptions& options, const std::string& out_dir) {
   Athlete athlete;
   athlete.sex = options.sex ? (*options.sex == io::Sex::kMale ? Sex::kMale : Sex::kFemale)
                             : (Uniform(&rng, 0, 1) < 0.5 ? Sex::kMale : Sex::kFemale);
-  athlete.stature = options.athlete_height_m.value_or(Uniform(&rng, 1.20, 1.95));
+  std::optional<io::BvhMotion> bvh;
+  if (!options.bvh_path.empty()) {
+    bvh = io::ReadBvh(options.bvh_path);
+    athlete.stature = EstimateStature(*bvh);
+    Uniform(&rng, 0, 1);  // keep the seed's draws aligned with authored clips
+  } else {
+    athlete.stature = options.athlete_height_m.value_or(Uniform(&rng, 1.20, 1.95));
+  }
   const double bmi = Uniform(&rng, 17.5, 26.0);
   athlete.mass = bmi * athlete.stature * athlete.stature;
-  const Skeleton skeleton(DefaultDimensions(athlete));
+  const BodyDimensions defaults = DefaultDimensions(athlete);
+  const Skeleton skeleton(bvh ? BvhDimensions(*bvh, defaults) : defaults);
   const MassModel masses(athlete, skeleton);
 
   // Camera.
@@ -365,29 +330,55 @@ ClipSummary WriteClip(const ClipOptions& options, const std::string& out_dir) {
   const Camera camera(intrinsics, camera_pose);
 
   // Motion, placed so the whole jump stays in view.
-  SkillParameters parameters = SampleSkillParameters(options.skill, &rng);
   const double direction = Uniform(&rng, 0, 1) < 0.5 ? 1.0 : -1.0;
-  double yaw = 0;
+  double yaw = 0;  // heading of the athlete's facing (or travel) about world z
   switch (options.view) {
     case View::kSide: yaw = -direction * M_PI / 2; break;
     case View::kOblique: yaw = -direction * (M_PI / 2 - DegToRad(Uniform(&rng, 20, 45))); break;
     case View::kFront: yaw = M_PI; break;
   }
-  parameters.facing += yaw;
-  // Distance: the standing athlete, the jump's height and its whole travel in view.
-  parameters.start_xy = Eigen::Vector2d(0, 5);
-  const SkillMotion draft(parameters, skeleton, masses);
-  const Eigen::Vector2d travel = draft.PoseAt(draft.duration()).root_position.head<2>() -
-                                 draft.PoseAt(0).root_position.head<2>();
   const double vfov = 2 * std::atan(0.5 * options.height / intrinsics.fy);
-  const double needed_up = athlete.stature * 1.6 + 0.4;
-  const double needed_across = std::abs(travel.x()) + 2 * 0.45 * athlete.stature;
-  const double distance =
-      std::max({3.0, (needed_up / 2) / std::tan(vfov / 2) + 0.5,
-                (needed_across / 2) / std::tan(hfov / 2) + std::abs(travel.y()) / 2}) *
-      Uniform(&rng, 1.0, 1.2);
-  parameters.start_xy = Eigen::Vector2d(0, distance) - 0.5 * travel;
-  const SkillMotion motion(parameters, skeleton, masses);
+  auto distance_for = [&](const Eigen::Vector2d& travel, double height_needed) {
+    const double needed_across = std::abs(travel.x()) + 2 * 0.45 * athlete.stature;
+    return std::max({3.0, (height_needed / 2) / std::tan(vfov / 2) + 0.5,
+                     (needed_across / 2) / std::tan(hfov / 2) + std::abs(travel.y()) / 2}) *
+           Uniform(&rng, 1.0, 1.2);
+  };
+  std::unique_ptr<ClipMotion> motion;
+  double distance = 0;
+  if (bvh) {
+    // Heading of the take: its travel, or where the pelvis faces if it stays put.
+    const Keypoints first = BvhKeypoints(*bvh, std::min(options.bvh_from, bvh->num_frames - 1));
+    const int last_frame = options.bvh_to < 0 ? bvh->num_frames - 1 : std::min(options.bvh_to, bvh->num_frames - 1);
+    const Keypoints last = BvhKeypoints(*bvh, last_frame);
+    Eigen::Vector2d heading = (last[0] - first[0]).head<2>();
+    if (heading.norm() < 0.3) {
+      const Eigen::Vector3d right = first[static_cast<int>(Keypoint::kRightHip)] - first[static_cast<int>(Keypoint::kLeftHip)];
+      heading = Eigen::Vector3d::UnitZ().cross(right).head<2>();
+    }
+    BvhRetargetOptions retarget;
+    retarget.from_frame = options.bvh_from;
+    retarget.to_frame = options.bvh_to;
+    // Turn the take so that its heading points like an authored athlete's facing (+y turned by yaw).
+    retarget.yaw = (yaw + M_PI / 2) - std::atan2(heading.y(), heading.x());
+    RetargetedMotion retargeted = RetargetBvh(*bvh, skeleton, retarget);
+    Eigen::Vector2d travel = (retargeted.poses.back().root_position - retargeted.poses.front().root_position).head<2>();
+    double top = 0;
+    for (const Pose& pose : retargeted.poses) top = std::max(top, pose.root_position.z());
+    distance = distance_for(travel, top + 0.5 * athlete.stature + 0.8);
+    motion = std::make_unique<CapturedMotion>(std::move(retargeted), skeleton, masses,
+                                              Eigen::Vector2d(0, distance), options.skill);
+  } else {
+    SkillParameters parameters = SampleSkillParameters(options.skill, &rng);
+    parameters.facing += yaw;
+    parameters.start_xy = Eigen::Vector2d(0, 5);
+    const SkillMotion draft(parameters, skeleton, masses);
+    const Eigen::Vector2d travel = draft.PoseAt(draft.duration()).root_position.head<2>() -
+                                   draft.PoseAt(0).root_position.head<2>();
+    distance = distance_for(travel, athlete.stature * 1.6 + 0.4);
+    parameters.start_xy = Eigen::Vector2d(0, distance) - 0.5 * travel;
+    motion = std::make_unique<AuthoredMotion>(parameters, skeleton, masses);
+  }
 
   const Room room = SampleRoom(&rng, distance);
   const Eigen::Vector3f wall_colour = room.wall;
@@ -397,7 +388,7 @@ ClipSummary WriteClip(const ClipOptions& options, const std::string& out_dir) {
   Renderer renderer(camera, room, mesh, skeleton, rng(), noise_sigma);
 
   // Render.
-  const int frames = static_cast<int>(std::floor(motion.duration() * options.fps)) + 1;
+  const int frames = static_cast<int>(std::floor(motion->duration() * options.fps)) + 1;
   io::VideoSinkOptions sink_options;
   sink_options.crf = options.crf;
   io::VideoSink sink(out_dir + "/clip.mp4", options.width, options.height, options.fps, sink_options);
@@ -414,7 +405,7 @@ ClipSummary WriteClip(const ClipOptions& options, const std::string& out_dir) {
     for (int s = 0; s < options.blur_samples; ++s) {
       const double offset = options.blur_samples == 1 ? 0.0
           : shutter_s * (static_cast<double>(s) / (options.blur_samples - 1) - 0.5);
-      samples[s] = motion.PoseAt(t + offset);
+      samples[s] = motion->PoseAt(std::clamp(t + offset, 0.0, motion->duration()));
     }
     renderer.Render(samples, static_cast<size_t>(options.blur_samples / 2), &bgr, &mask);
     render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -443,9 +434,9 @@ ClipSummary WriteClip(const ClipOptions& options, const std::string& out_dir) {
   truth.camera = camera_file;
   truth.athlete = {athlete.stature, athlete.mass, athlete.sex == Sex::kMale ? io::Sex::kMale : io::Sex::kFemale};
   for (int k = 0; k < frames; ++k) {
-    truth.frames.push_back(TruthFrame(k, options.fps, motion, skeleton, masses, camera));
+    truth.frames.push_back(TruthFrame(k, options.fps, *motion, skeleton, masses, camera));
   }
-  truth.jumps.push_back(TruthJump(motion, skeleton, options.fps, frames));
+  truth.jumps = motion->TruthJumps(options.fps, frames);
 
   sink.Close();
   io::WriteCameraFile(out_dir + "/camera.json", camera_file);

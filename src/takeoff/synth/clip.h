@@ -37,6 +37,12 @@ struct ClipOptions {
   int blur_samples = 3;  // sub-frames averaged per frame (1 = no motion blur)
   int crf = 20;          // x264 quality
   bool write_masks = true;
+  // Real motion instead of authored: a BVH file (CMU joint names) and the
+  // frames to use. The athlete then has the actor's proportions, `skill`
+  // only labels the truth (kUnknown allowed), and athlete_height_m must be unset.
+  std::string bvh_path;
+  int bvh_from = 1;   // CMU files start with a T-pose at frame 0
+  int bvh_to = -1;    // inclusive; -1 = last
   // Throws InvalidOptions naming the field.
   void Check() const;
 };
