@@ -1,3 +1,3 @@
 takeoff_add_test(synth_test
-  SOURCES skill_motion_test.cc clip_test.cc
+  SOURCES skill_motion_test.cc clip_test.cc bvh_motion_test.cc
   LINK takeoff::synth)
