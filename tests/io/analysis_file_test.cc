@@ -96,6 +96,24 @@ TEST(AnalysisFile, RoundTripsExactlyForBothFormats) {
   }
 }
 
+TEST(AnalysisFile, RoundTripsOptionalJumpFields) {
+  std::mt19937 rng(3);
+  testing::TempDir dir;
+  AnalysisFile written = RandomAnalysis(&rng, AnalysisFormat::kAnalysis);
+  JumpRecord& j = written.jumps.at(0);
+  j.advice = "At 61\u00b0 you would have gone 17 cm higher.";
+  j.optimum_angle_deg = 61.25;
+  j.rests_on_lost_frames = true;
+  j.num_lost_flight_frames = 2;
+  j.what_if_tradeoff = {{{40.0, 0.3, 1.6, 0.5}, 3.1}, {{50.0, 0.4, 1.5, 0.6}, 2.8}};
+  WriteAnalysisFile(dir.File("analysis.json"), written);
+  EXPECT_EQ(ReadAnalysisFile(dir.File("analysis.json")), written);
+  j.rests_on_lost_frames = false;
+  j.advice.reset();
+  WriteAnalysisFile(dir.File("analysis.json"), written);
+  EXPECT_EQ(ReadAnalysisFile(dir.File("analysis.json")), written);
+}
+
 TEST(AnalysisFile, WritesFormatsFieldNames) {
   std::mt19937 rng(1);
   const std::string text = AnalysisToJsonText(RandomAnalysis(&rng, AnalysisFormat::kTruth));

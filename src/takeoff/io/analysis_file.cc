@@ -153,6 +153,25 @@ JumpRecord ReadJump(const JsonCursor& c) {
     const size_t n = what_if->ArraySize();
     for (size_t i = 0; i < n; ++i) j.what_if.push_back(ReadWhatIf(what_if->Element(i)));
   }
+  if (const auto rows = c.OptionalField("what_if_tradeoff")) {
+    const size_t n = rows->ArraySize();
+    for (size_t i = 0; i < n; ++i) {
+      const JsonCursor row = rows->Element(i);
+      j.what_if_tradeoff.push_back(
+          {ReadWhatIf(row), row.Field("speed_mps").NumberIn(0.0, kHuge)});
+    }
+  }
+  if (const auto advice = c.OptionalField("advice")) j.advice = advice->String();
+  if (const auto angle = c.OptionalField("optimum_angle_deg")) {
+    j.optimum_angle_deg = angle->NumberIn(-90.0, 90.0);
+  }
+  if (const auto lost = c.OptionalField("rests_on_lost_frames")) {
+    if (!lost->value().is_boolean()) lost->Fail("true or false");
+    j.rests_on_lost_frames = lost->value().get<bool>();
+  }
+  if (const auto lost = c.OptionalField("num_lost_flight_frames")) {
+    j.num_lost_flight_frames = lost->Integer(0, kMaxFrames);
+  }
   return j;
 }
 
@@ -224,6 +243,13 @@ Json FrameToJson(const FrameRecord& f) {
   return j;
 }
 
+Json WhatIfToJson(const WhatIfRecord& w) {
+  return Json{{"takeoff_angle_deg", w.takeoff_angle_deg},
+              {"height_m", w.height_m},
+              {"distance_m", w.distance_m},
+              {"flight_time_s", w.flight_time_s}};
+}
+
 Json JumpToJson(const JumpRecord& jump) {
   Json j = Json::object();
   j["skill"] = SkillName(jump.skill);
@@ -248,12 +274,22 @@ Json JumpToJson(const JumpRecord& jump) {
   j["base_of_support_at_takeoff_m"] = jump.base_of_support_at_takeoff_m;
   Json what_if = Json::array();
   for (const WhatIfRecord& w : jump.what_if) {
-    what_if.push_back(Json{{"takeoff_angle_deg", w.takeoff_angle_deg},
-                           {"height_m", w.height_m},
-                           {"distance_m", w.distance_m},
-                           {"flight_time_s", w.flight_time_s}});
+    what_if.push_back(WhatIfToJson(w));
   }
   j["what_if"] = what_if;
+  if (!jump.what_if_tradeoff.empty()) {
+    Json rows = Json::array();
+    for (const TradeoffWhatIfRecord& r : jump.what_if_tradeoff) {
+      Json row = WhatIfToJson(r.outcome);
+      row["speed_mps"] = r.speed_mps;
+      rows.push_back(row);
+    }
+    j["what_if_tradeoff"] = rows;
+  }
+  if (jump.advice) j["advice"] = *jump.advice;
+  if (jump.optimum_angle_deg) j["optimum_angle_deg"] = *jump.optimum_angle_deg;
+  if (jump.rests_on_lost_frames) j["rests_on_lost_frames"] = *jump.rests_on_lost_frames;
+  if (jump.num_lost_flight_frames) j["num_lost_flight_frames"] = *jump.num_lost_flight_frames;
   return j;
 }
 

@@ -77,6 +77,14 @@ struct WhatIfRecord {
   bool operator==(const WhatIfRecord&) const = default;
 };
 
+// Beyond formats.md: one entry of a jump's "what_if_tradeoff" list, a what-if
+// row whose take-off speed follows the speed-angle trade-off model.
+struct TradeoffWhatIfRecord {
+  WhatIfRecord outcome;    // written as the what_if fields, in the same object
+  double speed_mps = 0.0;  // take-off speed the model gives at that angle
+  bool operator==(const TradeoffWhatIfRecord&) const = default;
+};
+
 // One entry of "jumps".
 struct JumpRecord {
   Skill skill = Skill::kUnknown;
@@ -100,6 +108,12 @@ struct JumpRecord {
   double max_split_deg = 0.0;
   double base_of_support_at_takeoff_m = 0.0;
   std::vector<WhatIfRecord> what_if;
+  // Beyond formats.md, empty or absent when not computed:
+  std::vector<TradeoffWhatIfRecord> what_if_tradeoff;  // written only when not empty
+  std::optional<std::string> advice;              // one sentence from the what-if analysis
+  std::optional<double> optimum_angle_deg;        // best take-off angle for the jump's goal
+  std::optional<bool> rests_on_lost_frames;       // the flight contains lost frames
+  std::optional<int64_t> num_lost_flight_frames;  // lost frames in [takeoff, landing]
   bool operator==(const JumpRecord&) const = default;
 };
 
