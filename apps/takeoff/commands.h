@@ -28,5 +28,6 @@ struct Subcommand {
 Subcommand AddInfoCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddSynthCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddEvalCommand(CLI::App& parent, const GlobalFlags& global);
+Subcommand AddEvidenceCommand(CLI::App& parent, const GlobalFlags& global);
 
 }  // namespace takeoff::app
