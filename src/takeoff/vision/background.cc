@@ -4,6 +4,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
@@ -13,7 +17,8 @@
 namespace takeoff::vision {
 namespace {
 
-constexpr float kMadToSigma = 1.4826f;  // MAD of a normal distribution -> its std-dev
+constexpr float kMaxNoiseRatio = 4.0f;  // cap of a pixel's noise over the scene's median
+constexpr float kQ75ToSigma = 1.1503f;  // 75th percentile of |x| for a standard normal
 
 std::string SizeText(const cv::Size& size) {
   return std::to_string(size.width) + "x" + std::to_string(size.height);
@@ -128,7 +133,12 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
       const float m = MedianOf(values.data(), n);
       for (int k = 0; k < n; ++k) values[k] = std::abs(static_cast<float>(data[k][i]) - m);
       med[i] = m;
-      mad[i] = kMadToSigma * MedianOf(values.data(), n);
+      // Compressed video is heavy-tailed (skipped blocks repeat exactly, then
+      // a refresh jumps): the 75th percentile of |deviation| is used, over
+      // 1.15, the ratio for a normal distribution.
+      float* q = values.data() + (3 * n) / 4;
+      std::nth_element(values.data(), q, values.data() + n);
+      mad[i] = *q / kQ75ToSigma;
     }
   });
   // The scene's typical noise per channel: the median of the per-pixel noise.
@@ -140,11 +150,18 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
       global_sigma[c] = std::max(MedianOf(channel.data(), pixels), options_.min_sigma);
     }
   }
+  // Compression noise is spatially correlated: a pixel's noise is at least
+  // that of its 3x3 neighbours.
+  cv::dilate(mad_sigma, mad_sigma, cv::Mat());
   cv::Mat sigma(rows, cols, CV_32FC3);
   float* sig = sigma.ptr<float>();
   for (int p = 0; p < pixels; ++p) {
     for (int c = 0; c < 3; ++c) {
-      sig[3 * p + c] = std::max({mad[3 * p + c], 0.7f * global_sigma[c], options_.min_sigma});
+      // A pixel the athlete covers often has an inflated spread (which would
+      // also make it look stable): no pixel is trusted to be noisier than
+      // kMaxNoiseRatio times the scene's typical pixel.
+      sig[3 * p + c] = std::clamp(mad[3 * p + c], std::max(0.7f * global_sigma[c], options_.min_sigma),
+                                  kMaxNoiseRatio * global_sigma[c]);
     }
   }
 
@@ -193,90 +210,92 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
   float* out = mean.ptr<float>();
   int unseen = 0;
   if (num_stable > 0) {
-    // 3. Resolve the changing pixels from the outside in, one ring at a time.
-    std::vector<int> ring, next;
-    std::vector<uint8_t> queued(pixels, 0);
-    auto enqueue_neighbours = [&](int p, std::vector<int>* into) {
+    // 3. Resolve the changing pixels best match first (Dijkstra-like): a
+    // pixel's key is the smallest distance between one of its samples and
+    // the background of a resolved neighbour, so pixels that clearly continue
+    // their surroundings go first, and one seen only across an edge of the
+    // texture waits until a neighbour on its own side is resolved.
+    std::vector<float> best_d2(pixels, std::numeric_limits<float>::max());
+    std::vector<int> best_sample(pixels, 0);
+    using Entry = std::pair<float, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    auto offer_neighbours = [&](int q) {
+      const int y = q / cols, x = q % cols;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int yy = y + dy, xx = x + dx;
+          if (yy < 0 || yy >= rows || xx < 0 || xx >= cols) continue;
+          const int p = yy * cols + xx;
+          if (resolved[p] != 0) continue;
+          for (int k = 0; k < n; ++k) {
+            float d2 = 0.0f;
+            for (int c = 0; c < 3; ++c) {
+              const float d = (data[k][3 * p + c] - out[3 * q + c]) / sig[3 * q + c];
+              d2 += d * d;
+            }
+            if (d2 < best_d2[p]) {
+              best_d2[p] = d2;
+              best_sample[p] = k;
+            }
+          }
+          queue.push({best_d2[p], p});
+        }
+      }
+    };
+    for (int p = 0; p < pixels; ++p) {
+      if (resolved[p] != 0) offer_neighbours(p);
+    }
+    std::vector<float> cluster(n);
+    const float unseen_d2 = options_.never_seen_sigmas * options_.never_seen_sigmas * 3.0f;
+    while (!queue.empty()) {
+      const auto [key, p] = queue.top();
+      queue.pop();
+      if (resolved[p] != 0 || key > best_d2[p]) continue;  // stale entry
       const int y = p / cols, x = p % cols;
+      std::array<float, 3> ref{}, ref_sigma{};
+      int num = 0;
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           const int yy = y + dy, xx = x + dx;
           if (yy < 0 || yy >= rows || xx < 0 || xx >= cols) continue;
           const int q = yy * cols + xx;
-          if (resolved[q] == 0 && queued[q] == 0) {
-            queued[q] = 1;
-            into->push_back(q);
+          if (resolved[q] == 0) continue;
+          for (int c = 0; c < 3; ++c) {
+            ref[c] += out[3 * q + c];
+            ref_sigma[c] += sig[3 * q + c];
           }
+          ++num;
         }
       }
-    };
-    for (int p = 0; p < pixels; ++p) {
-      if (resolved[p] != 0) enqueue_neighbours(p, &ring);
-    }
-    std::vector<float> cluster(n);
-    while (!ring.empty()) {
-      for (const int p : ring) {
-        const int y = p / cols, x = p % cols;
-        std::array<float, 3> ref{}, ref_sigma{};
-        int num = 0;
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int yy = y + dy, xx = x + dx;
-            if (yy < 0 || yy >= rows || xx < 0 || xx >= cols) continue;
-            const int q = yy * cols + xx;
-            if (resolved[q] != 1) continue;  // 1: resolved before this ring
-            for (int c = 0; c < 3; ++c) {
-              ref[c] += out[3 * q + c];
-              ref_sigma[c] += sig[3 * q + c];
-            }
-            ++num;
-          }
-        }
+      for (int c = 0; c < 3; ++c) {
+        ref[c] /= static_cast<float>(num);
+        ref_sigma[c] /= static_cast<float>(num);
+      }
+      if (best_d2[p] > unseen_d2) {
+        // No sample continues the surroundings: never uncovered.
         for (int c = 0; c < 3; ++c) {
-          ref[c] /= static_cast<float>(num);
-          ref_sigma[c] /= static_cast<float>(num);
+          out[3 * p + c] = ref[c];
+          sig[3 * p + c] = ref_sigma[c];
         }
-        // The sample closest to the neighbours' background.
-        int best = 0;
-        float best_d2 = 1e30f;
-        for (int k = 0; k < n; ++k) {
-          float d2 = 0.0f;
-          for (int c = 0; c < 3; ++c) {
-            const float d = (data[k][3 * p + c] - ref[c]) / ref_sigma[c];
-            d2 += d * d;
-          }
-          if (d2 < best_d2) {
-            best_d2 = d2;
-            best = k;
-          }
-        }
-        if (best_d2 > options_.never_seen_sigmas * options_.never_seen_sigmas * 3.0f) {
-          for (int c = 0; c < 3; ++c) {
-            out[3 * p + c] = ref[c];
-            sig[3 * p + c] = ref_sigma[c];
-          }
-          ++unseen;
-        } else {
-          // The median of the samples that agree with the chosen one.
-          for (int c = 0; c < 3; ++c) {
-            const int i = 3 * p + c;
-            const float centre = data[best][i];
-            int m = 0;
-            for (int k = 0; k < n; ++k) {
-              if (std::abs(data[k][i] - centre) <= options_.change_sigmas * ref_sigma[c]) {
-                cluster[m++] = data[k][i];
-              }
+        ++unseen;
+      } else {
+        // The median of the samples that agree with the chosen one.
+        const int best = best_sample[p];
+        for (int c = 0; c < 3; ++c) {
+          const int i = 3 * p + c;
+          const float centre = data[best][i];
+          int m = 0;
+          for (int k = 0; k < n; ++k) {
+            if (std::abs(data[k][i] - centre) <= options_.change_sigmas * ref_sigma[c]) {
+              cluster[m++] = data[k][i];
             }
-            out[i] = MedianOf(cluster.data(), m);
-            sig[i] = std::max(ref_sigma[c], 0.7f * global_sigma[c]);
           }
+          out[i] = MedianOf(cluster.data(), m);
+          sig[i] = std::max(ref_sigma[c], 0.7f * global_sigma[c]);
         }
       }
-      for (const int p : ring) resolved[p] = 2;
-      next.clear();
-      for (const int p : ring) enqueue_neighbours(p, &next);
-      for (const int p : ring) resolved[p] = 1;
-      ring.swap(next);
+      resolved[p] = 1;
+      offer_neighbours(p);
     }
   }
 

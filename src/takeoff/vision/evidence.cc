@@ -46,6 +46,8 @@ void EvidenceOptions::Check() const {
   CheckOption(fragment_margin >= 0.0f, "fragment_margin", fragment_margin, "fragment_margin >= 0");
   CheckOption(max_camera_shift_px > 0.0f, "max_camera_shift_px", max_camera_shift_px,
               "max_camera_shift_px > 0");
+  CheckOption(min_changed_fraction >= 0.0f && min_changed_fraction <= 1.0f,
+              "min_changed_fraction", min_changed_fraction, "0 <= min_changed_fraction <= 1");
   CheckOption(max_brightness_change > 0.0f, "max_brightness_change", max_brightness_change,
               "max_brightness_change > 0");
   CheckOption(update_rate >= 0.0f && update_rate < 1.0f, "update_rate", update_rate,
@@ -116,27 +118,38 @@ void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidenc
     uint8_t* strong = strong_.ptr<uint8_t>(y);
     uint8_t* weak = weak_.ptr<uint8_t>(y);
     for (int x = 0; x < bgr.cols; ++x) {
-      float d2 = 0.0f, ib = 0.0f, bb = 0.0f;
-      float v[3], m[3], w[3];
+      float d2 = 0.0f, v[3], m[3], w[3];
+      float sw = 0.0f, sb = 0.0f, sbb = 0.0f, si = 0.0f, sib = 0.0f, sum_v = 0.0f, sum_m = 0.0f;
       for (int c = 0; c < 3; ++c) {
         v[c] = in[3 * x + c];
         m[c] = gain * mean[3 * x + c];
         w[c] = 1.0f / (sigma[3 * x + c] * sigma[3 * x + c]);
         const float d = v[c] - m[c];
         d2 += d * d * w[c];
-        ib += v[c] * m[c] * w[c];
-        bb += m[c] * m[c] * w[c];
+        sw += w[c];
+        sb += w[c] * m[c];
+        sbb += w[c] * m[c] * m[c];
+        si += w[c] * v[c];
+        sib += w[c] * v[c] * m[c];
+        sum_v += v[c];
+        sum_m += m[c];
       }
-      if (d2 > weak2 && bb > 0.0f) {
-        // Shadow: the background scaled down by alpha, to within the noise.
-        const float alpha = ib / bb;
-        if (alpha >= lo && alpha <= hi) {
+      if (d2 > weak2 && sum_m > 0.0f) {
+        // Shadow: darker by a ratio in [lo, hi], with the background's hue:
+        // frame = a * background + b * grey (hue is invariant to both), to
+        // within the noise. The offset covers ambient light of another
+        // colour and camera black levels, the proportional model's failure.
+        const float ratio = sum_v / sum_m;
+        const float det = sbb * sw - sb * sb;
+        if (ratio >= lo && ratio <= hi && det > 1e-6f) {
+          const float a = (sib * sw - si * sb) / det;
+          const float off = (sbb * si - sb * sib) / det;
           float r2 = 0.0f;
           for (int c = 0; c < 3; ++c) {
-            const float d = v[c] - alpha * m[c];
+            const float d = v[c] - a * m[c] - off;
             r2 += d * d * w[c];
           }
-          if (r2 < chroma2) d2 = r2;
+          if (a > 0.0f && r2 < chroma2) d2 = r2;
         }
       }
       // Background: chi-square with 3 degrees of freedom; the foreground is
@@ -277,7 +290,11 @@ void EvidenceExtractor::EstimateCamera(const cv::Mat& bgr, Evidence* evidence) {
       cv::phaseCorrelate(background_grey_small_, frame_grey_small_, window_, &response);
   const double scale = static_cast<double>(bgr.cols) / background_grey_small_.cols;
   evidence->status.camera_shift_px = static_cast<float>(std::hypot(shift.x, shift.y) * scale);
-  evidence->status.moving_camera = evidence->status.camera_shift_px > options_.max_camera_shift_px;
+  // Phase correlation alone wanders on a static scene with little texture or
+  // many movers; a camera that moved also changes much of the picture.
+  const double changed = static_cast<double>(cv::countNonZero(weak_)) / weak_.total();
+  evidence->status.moving_camera = evidence->status.camera_shift_px > options_.max_camera_shift_px &&
+                                   changed > options_.min_changed_fraction;
 }
 
 void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {

@@ -1,0 +1,112 @@
+#include "takeoff/vision/background.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "scene.h"
+#include "takeoff/core/error.h"
+
+namespace takeoff::vision {
+namespace {
+
+using testing::AddNoise;
+using testing::DrawPerson;
+using testing::MakeBackground;
+
+// Largest |learned - true| over the pixels of `region`.
+double MaxError(const BackgroundModel& model, const cv::Mat& truth, const cv::Rect& region) {
+  cv::Mat truth_f, diff;
+  truth.convertTo(truth_f, CV_32FC3);
+  cv::absdiff(model.mean()(region), truth_f(region), diff);
+  double max_value = 0;
+  cv::minMaxLoc(diff.reshape(1), nullptr, &max_value);
+  return max_value;
+}
+
+TEST(BackgroundLearner, RecoversAStaticSceneUnderNoise) {
+  const cv::Mat scene = MakeBackground({160, 120});
+  cv::RNG rng(2);
+  BackgroundLearner learner;
+  for (int i = 0; i < 30; ++i) learner.Add(AddNoise(scene, rng));
+  BackgroundSummary summary;
+  const BackgroundModel model = learner.Learn(&summary);
+  EXPECT_LT(MaxError(model, scene, cv::Rect(0, 0, 160, 120)), 6.0);
+  EXPECT_GT(summary.stable_fraction, 0.95);
+  EXPECT_NEAR(summary.noise_sigma, 2.0, 1.0);
+}
+
+TEST(BackgroundLearner, SeesThroughAnAthleteWhoStandsStillMostOfTheClip) {
+  // The athlete stands at one spot in 70 % of the frames, then walks away:
+  // the temporal median there is the athlete, the learner must not be.
+  const cv::Mat scene = MakeBackground({160, 120});
+  cv::RNG rng(3);
+  BackgroundLearner learner;
+  const cv::Rect spot(70, 40, 14, 50);
+  for (int i = 0; i < 40; ++i) {
+    cv::Mat frame = scene.clone();
+    const int x = i < 28 ? spot.x : spot.x + 6 * (i - 27);
+    if (x + spot.width < 160) DrawPerson(&frame, cv::Rect(x, spot.y, spot.width, spot.height));
+    learner.Add(AddNoise(frame, rng));
+  }
+  const BackgroundModel model = learner.Learn();
+  // Pixels of the spot off by more than 20 levels (a few at the outline at most).
+  cv::Mat truth_f, diff;
+  scene.convertTo(truth_f, CV_32FC3);
+  cv::absdiff(model.mean()(spot), truth_f(spot), diff);
+  cv::Mat worst;
+  cv::cvtColor(diff, worst, cv::COLOR_BGR2GRAY);
+  EXPECT_LT(cv::countNonZero(worst > 12.0), spot.area() / 20);
+}
+
+TEST(BackgroundLearner, KeepsEvenlySpacedSamplesOfALongClip) {
+  BackgroundLearner::Options options;
+  options.max_samples = 8;
+  BackgroundLearner learner(options);
+  const cv::Mat frame(10, 10, CV_8UC3, cv::Scalar::all(7));
+  for (int i = 0; i < 1000; ++i) learner.Add(frame);
+  EXPECT_GE(learner.samples(), options.max_samples / 2);
+  EXPECT_LT(learner.samples(), options.max_samples);
+}
+
+TEST(BackgroundLearner, RejectsFramesOfAnotherSize) {
+  BackgroundLearner learner;
+  learner.Add(cv::Mat(120, 160, CV_8UC3, cv::Scalar::all(0)));
+  try {
+    learner.Add(cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(0)));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("320x240"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("160x120"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BackgroundLearner, NothingToLearnFromIsAnError) {
+  BackgroundLearner learner;
+  EXPECT_THROW(learner.Learn(), InputError);
+}
+
+TEST(BackgroundLearnerOptions, CheckNamesTheField) {
+  BackgroundLearner::Options options;
+  options.max_samples = 1;
+  try {
+    options.Check();
+    FAIL() << "no error";
+  } catch (const InvalidOptions& e) {
+    EXPECT_NE(std::string(e.what()).find("max_samples"), std::string::npos);
+  }
+}
+
+TEST(BackgroundModel, UpdateLearnsOnlyWhereThereIsNoPerson) {
+  BackgroundModel model = BackgroundModel::FromImage(cv::Mat(4, 4, CV_8UC3, cv::Scalar::all(100)));
+  cv::Mat mask(4, 4, CV_8UC1, cv::Scalar(0));
+  mask.at<uint8_t>(0, 0) = 255;
+  for (int i = 0; i < 200; ++i) {
+    model.Update(cv::Mat(4, 4, CV_8UC3, cv::Scalar::all(120)), mask, 0.05f);
+  }
+  EXPECT_NEAR(model.mean().at<cv::Vec3f>(0, 0)[0], 100.0f, 1e-3);
+  EXPECT_NEAR(model.mean().at<cv::Vec3f>(3, 3)[0], 120.0f, 0.1);
+}
+
+}  // namespace
+}  // namespace takeoff::vision

@@ -1,0 +1,201 @@
+#include "takeoff/vision/evidence.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "scene.h"
+#include "takeoff/core/error.h"
+
+namespace takeoff::vision {
+namespace {
+
+using testing::AddNoise;
+using testing::DrawPerson;
+using testing::Iou;
+using testing::MakeBackground;
+
+const cv::Size kSize(160, 120);
+
+// A background learned from 24 noisy frames of the empty scene.
+BackgroundModel LearnEmpty(const cv::Mat& scene, cv::RNG& rng) {
+  BackgroundLearner learner;
+  for (int i = 0; i < 24; ++i) learner.Add(AddNoise(scene, rng));
+  return learner.Learn();
+}
+
+TEST(EvidenceExtractor, EmptySceneGivesNoPerson) {
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(1);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  Evidence evidence;
+  for (int i = 0; i < 5; ++i) {
+    extractor.Compute(AddNoise(scene, rng), &evidence);
+    EXPECT_TRUE(evidence.status.no_person);
+    EXPECT_FALSE(evidence.status.moving_camera);
+    EXPECT_FALSE(evidence.status.lighting_change);
+    EXPECT_EQ(cv::countNonZero(evidence.silhouette), 0);
+  }
+}
+
+TEST(EvidenceExtractor, FindsAPersonAndFillsEveryBuffer) {
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(2);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  cv::Mat frame = scene.clone();
+  const cv::Mat truth = DrawPerson(&frame, cv::Rect(60, 30, 16, 60));
+  Evidence evidence;
+  extractor.Compute(AddNoise(frame, rng), &evidence);
+  EXPECT_TRUE(evidence.status.ok());
+  EXPECT_EQ(evidence.status.people, 1);
+  EXPECT_GT(Iou(evidence.silhouette, truth), 0.9);
+  // Distances: deep inside the body and far outside it.
+  EXPECT_GT(evidence.distance_inside.at<float>(70, 68), 5.0f);
+  EXPECT_EQ(evidence.distance_inside.at<float>(10, 10), 0.0f);
+  EXPECT_NEAR(evidence.distance_outside.at<float>(70, 40), 20.0f, 1.5f);
+  EXPECT_GT(evidence.foreground.at<float>(70, 68), 0.99f);
+  EXPECT_LT(evidence.foreground.at<float>(10, 10), 0.5f);
+  // The body is reddish: hue near 0 (or 2 pi), saturated.
+  const float hue = evidence.hue.at<float>(70, 68);
+  EXPECT_TRUE(hue < 0.3f || hue > 6.0f) << hue;
+  EXPECT_GT(evidence.saturation.at<float>(70, 68), 0.5f);
+  EXPECT_GT(evidence.gradient_magnitude.at<float>(70, 60), 0.05f);
+}
+
+TEST(EvidenceExtractor, CameraPanIsFlagged) {
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(3);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  const cv::Mat pan = (cv::Mat_<double>(2, 3) << 1, 0, 6, 0, 1, 0);
+  cv::Mat panned;
+  cv::warpAffine(scene, panned, pan, kSize, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  Evidence evidence;
+  extractor.Compute(AddNoise(scene, rng), &evidence);
+  EXPECT_FALSE(evidence.status.moving_camera) << evidence.status.camera_shift_px;
+  extractor.Compute(AddNoise(panned, rng), &evidence);
+  EXPECT_TRUE(evidence.status.moving_camera);
+  EXPECT_NEAR(evidence.status.camera_shift_px, 6.0f, 1.5f);
+}
+
+TEST(EvidenceExtractor, LightingChangeIsFlagged) {
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(4);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  cv::Mat brighter;
+  scene.convertTo(brighter, CV_8UC3, 1.3);
+  Evidence evidence;
+  extractor.Compute(AddNoise(brighter, rng), &evidence);
+  EXPECT_TRUE(evidence.status.lighting_change);
+  EXPECT_NEAR(evidence.status.brightness_ratio, 1.3f, 0.05f);
+}
+
+TEST(EvidenceExtractor, PersonEnteringFromTheSideIsPickedUp) {
+  // The background is learned from the clip itself, in which the person walks in.
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(5);
+  std::vector<cv::Mat> frames, truths;
+  for (int i = 0; i < 30; ++i) {
+    cv::Mat frame = scene.clone();
+    truths.push_back(DrawPerson(&frame, cv::Rect(-16 + 5 * i, 35, 16, 60)));
+    frames.push_back(AddNoise(frame, rng));
+  }
+  BackgroundLearner learner;
+  for (const cv::Mat& frame : frames) learner.Add(frame);
+  EvidenceExtractor extractor(learner.Learn());
+  Evidence evidence;
+  extractor.Compute(frames[0], &evidence);
+  EXPECT_TRUE(evidence.status.no_person);  // still outside the picture
+  extractor.Compute(frames[2], &evidence);  // half in view
+  EXPECT_FALSE(evidence.status.no_person);
+  EXPECT_TRUE(evidence.status.cut_by_border);
+  for (int i = 6; i < 30; ++i) {
+    extractor.Compute(frames[i], &evidence);
+    ASSERT_FALSE(evidence.status.no_person) << "frame " << i;
+    EXPECT_FALSE(evidence.status.cut_by_border) << "frame " << i;
+    EXPECT_GT(Iou(evidence.silhouette, truths[i]), 0.85) << "frame " << i;
+  }
+}
+
+TEST(EvidenceExtractor, ShadowsOnTheFloorAreNotForeground) {
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(6);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  // A cast shadow: the floor darkened to 60 %, same chromaticity.
+  cv::Mat frame = scene.clone();
+  const cv::Rect shadow(50, 95, 60, 15);
+  scene(shadow).convertTo(frame(shadow), CV_8UC3, 0.6);
+  const cv::Mat truth = DrawPerson(&frame, cv::Rect(70, 40, 14, 56));
+  Evidence evidence;
+  extractor.Compute(AddNoise(frame, rng), &evidence);
+  const cv::Mat in_shadow = evidence.silhouette(cv::Rect(50, 100, 60, 10));
+  EXPECT_LT(cv::countNonZero(in_shadow), 15);  // a few mixed pixels at the feet at most
+  EXPECT_GT(Iou(evidence.silhouette, truth), 0.85);
+}
+
+TEST(EvidenceExtractor, SeveralPeopleAreReported) {
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(7);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  cv::Mat frame = scene.clone();
+  DrawPerson(&frame, cv::Rect(20, 30, 16, 60));
+  DrawPerson(&frame, cv::Rect(110, 35, 14, 55), cv::Scalar(200, 40, 30));
+  Evidence evidence;
+  extractor.Compute(AddNoise(frame, rng), &evidence);
+  EXPECT_TRUE(evidence.status.several_people);
+  EXPECT_EQ(evidence.status.people, 2);
+  // One of them is the athlete: the silhouette lies on one side only.
+  const int left = cv::countNonZero(evidence.silhouette(cv::Rect(0, 0, 80, 120)));
+  const int right = cv::countNonZero(evidence.silhouette(cv::Rect(80, 0, 80, 120)));
+  EXPECT_TRUE(left == 0 || right == 0);
+}
+
+TEST(EvidenceExtractor, FrameOfADifferentSizeIsAClearError) {
+  EvidenceExtractor extractor(BackgroundModel::FromImage(MakeBackground({320, 240})));
+  Evidence evidence;
+  try {
+    extractor.Compute(MakeBackground({160, 120}), &evidence);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("160x120"), std::string::npos) << message;
+    EXPECT_NE(message.find("320x240"), std::string::npos) << message;
+  }
+}
+
+TEST(EvidenceExtractor, ReusesItsBuffersFrameAfterFrame) {
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(8);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  Evidence evidence;
+  cv::Mat frame = scene.clone();
+  DrawPerson(&frame, cv::Rect(60, 30, 16, 60));
+  extractor.Compute(AddNoise(frame, rng), &evidence);
+  const std::vector<const uchar*> before = {
+      evidence.silhouette.data,         evidence.foreground.data,
+      evidence.distance_inside.data,    evidence.distance_outside.data,
+      evidence.gradient_magnitude.data, evidence.gradient_orientation.data,
+      evidence.hue.data,                evidence.saturation.data,
+      evidence.intensity.data};
+  for (int i = 0; i < 3; ++i) extractor.Compute(AddNoise(i == 1 ? scene : frame, rng), &evidence);
+  const std::vector<const uchar*> after = {
+      evidence.silhouette.data,         evidence.foreground.data,
+      evidence.distance_inside.data,    evidence.distance_outside.data,
+      evidence.gradient_magnitude.data, evidence.gradient_orientation.data,
+      evidence.hue.data,                evidence.saturation.data,
+      evidence.intensity.data};
+  EXPECT_EQ(before, after);
+}
+
+TEST(EvidenceOptions, CheckNamesTheField) {
+  EvidenceOptions options;
+  options.strong_sigmas = 1.0f;
+  try {
+    options.Check();
+    FAIL() << "no error";
+  } catch (const InvalidOptions& e) {
+    EXPECT_NE(std::string(e.what()).find("strong_sigmas"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace takeoff::vision
