@@ -28,6 +28,7 @@ struct Subcommand {
 Subcommand AddInfoCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddSynthCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddEvalCommand(CLI::App& parent, const GlobalFlags& global);
+Subcommand AddBiomechCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddEvidenceCommand(CLI::App& parent, const GlobalFlags& global);
 
 }  // namespace takeoff::app

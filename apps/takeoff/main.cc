@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   commands.push_back(takeoff::app::AddInfoCommand(app, global));
   commands.push_back(takeoff::app::AddSynthCommand(app, global));
   commands.push_back(takeoff::app::AddEvalCommand(app, global));
+  commands.push_back(takeoff::app::AddBiomechCommand(app, global));
   commands.push_back(takeoff::app::AddEvidenceCommand(app, global));
 
   try {
