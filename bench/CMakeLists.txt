@@ -9,3 +9,8 @@ if(TARGET takeoff_vision)
   add_executable(silhouette_accuracy silhouette_accuracy.cc)
   target_link_libraries(silhouette_accuracy PRIVATE takeoff::vision takeoff_warnings)
 endif()
+# Biomechanics from truth poses over the development set (a plain program: biomech_accuracy out/devset).
+if(TARGET takeoff_pipeline AND TARGET takeoff_eval)
+  add_executable(biomech_accuracy biomech_accuracy.cc)
+  target_link_libraries(biomech_accuracy PRIVATE takeoff::pipeline takeoff::eval takeoff_warnings)
+endif()
