@@ -24,8 +24,8 @@ int RunInfo(const InfoFlags& flags, const GlobalFlags& global) {
   std::unique_ptr<ProgressBar> bar;
   const io::VideoProbe probe = io::ProbeVideo(
       flags.video,
-      [&](int64_t done) {
-        if (!bar) bar = std::make_unique<ProgressBar>("probing", 0, !global.quiet);
+      [&](int64_t done, int64_t expected) {
+        if (!bar) bar = std::make_unique<ProgressBar>("probing", expected, !global.quiet);
         bar->Update(done);
       },
       options);

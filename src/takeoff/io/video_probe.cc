@@ -12,7 +12,7 @@ VideoProbe ProbeVideo(const std::string& spec, const ProbeProgress& progress,
   const bool camera = probe.properties.kind == "camera";
   cv::Mat image;
   while (source->Read(&image, nullptr)) {
-    if (progress) progress(source->frames_read());
+    if (progress) progress(source->frames_read(), probe.properties.frame_count);
     if (camera) break;
   }
   probe.frames_decoded = source->frames_read();

@@ -21,8 +21,9 @@ struct VideoProbe {
   std::string status_message;   // "complete", "truncated after frame 41 (the header promises 90)"
 };
 
-// Called after each decoded frame with the number decoded so far.
-using ProbeProgress = std::function<void(int64_t frames_decoded)>;
+// Called after each decoded frame with the number decoded so far and the
+// header's frame count (0 when unknown).
+using ProbeProgress = std::function<void(int64_t frames_decoded, int64_t frames_expected)>;
 
 // Opens `spec` (see OpenVideo) and decodes it to the end. Throws InputError
 // when it cannot be opened at all. A camera is not read to its end: its probe
