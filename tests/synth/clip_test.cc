@@ -69,7 +69,8 @@ TEST(WriteClip, WritesVideoCameraTruthAndMasks) {
 }
 
 TEST(WriteClip, TruthKeypointsLieInsideTheTrueSilhouette) {
-  for (io::Skill skill : {io::Skill::kStraightJump, io::Skill::kSplitLeap, io::Skill::kTwistingSalto}) {
+  for (io::Skill skill : {io::Skill::kStraightJump, io::Skill::kSplitLeap, io::Skill::kTwistingSalto,
+                          io::Skill::kFlicFlac}) {
     const std::string dir = TempDir("inside");
     WriteClip(SmallClip(skill, 7), dir);
     const io::AnalysisFile truth = io::ReadAnalysisFile(dir + "/truth.json");

@@ -53,20 +53,28 @@ TEST(SkillMotion, FlightComFollowsTheBallisticParabolaForEverySkill) {
     for (uint32_t seed : {1u, 2u}) {
       Fixture f(skill, seed);
       const JumpEvents& e = f.motion->events();
-      std::vector<double> t, x, z;
-      for (double s = e.takeoff_time; s < e.landing_time; s += 0.004) {
-        const Eigen::Vector3d com = f.motion->ComAt(s);
-        t.push_back(s - e.takeoff_time);
-        x.push_back(com.x());
-        z.push_back(com.z());
+      // One arc, or for a flic-flac the two arcs on either side of the hands.
+      std::vector<std::pair<double, double>> arcs = {{e.takeoff_time, e.landing_time}};
+      if (skill == Skill::kFlicFlac) {
+        ASSERT_GT(e.hands_down_time, e.takeoff_time);
+        arcs = {{e.takeoff_time, e.hands_down_time}, {e.hands_up_time, e.landing_time}};
       }
-      ASSERT_GT(t.size(), 20u) << io::kSkillNames[static_cast<int>(skill)];
-      double a = 0;
-      EXPECT_LT(ParabolaResidual(t, z, &a), 1e-3) << io::kSkillNames[static_cast<int>(skill)];
-      EXPECT_NEAR(a, -kGravity / 2, 1e-3) << io::kSkillNames[static_cast<int>(skill)];
-      double ax = 0;
-      EXPECT_LT(ParabolaResidual(t, x, &ax), 1e-3);
-      EXPECT_NEAR(ax, 0.0, 1e-3);
+      for (const auto& [begin, end] : arcs) {
+        std::vector<double> t, x, z;
+        for (double s = begin; s < end; s += 0.004) {
+          const Eigen::Vector3d com = f.motion->ComAt(s);
+          t.push_back(s - begin);
+          x.push_back(com.x());
+          z.push_back(com.z());
+        }
+        ASSERT_GT(t.size(), 20u) << io::kSkillNames[static_cast<int>(skill)];
+        double a = 0;
+        EXPECT_LT(ParabolaResidual(t, z, &a), 1e-3) << io::kSkillNames[static_cast<int>(skill)];
+        EXPECT_NEAR(a, -kGravity / 2, 1e-3) << io::kSkillNames[static_cast<int>(skill)];
+        double ax = 0;
+        EXPECT_LT(ParabolaResidual(t, x, &ax), 1e-3);
+        EXPECT_NEAR(ax, 0.0, 1e-3);
+      }
       // The COM starts where the events say, at the take-off velocity.
       EXPECT_LT((f.motion->ComAt(e.takeoff_time) - e.takeoff_com).norm(), 1e-6);
       EXPECT_GT(e.landing_time, e.takeoff_time + 0.2);
@@ -79,7 +87,8 @@ TEST(SkillMotion, ApexHeightIsVzSquaredOverTwoG) {
     Fixture f(skill, 5);
     const JumpEvents& e = f.motion->events();
     double apex = -1;
-    for (double s = e.takeoff_time; s < e.landing_time; s += 0.0005) {
+    const double arc_end = skill == Skill::kFlicFlac ? e.hands_down_time : e.landing_time;
+    for (double s = e.takeoff_time; s < arc_end; s += 0.0005) {
       apex = std::max(apex, f.motion->ComAt(s).z());
     }
     const double vz = e.takeoff_velocity.z();
@@ -148,6 +157,26 @@ TEST(SkillMotion, BackTuckSaltoRotatesOnceBackward) {
   EXPECT_NEAR(TrunkRotationDeg(jump, jump.motion->events().takeoff_time,
                                jump.motion->events().landing_time),
               0.0, 20.0);
+}
+
+TEST(SkillMotion, FlicFlacLandsOnTheHandsBetweenTwoFlights) {
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    Fixture f(Skill::kFlicFlac, seed);
+    const JumpEvents& e = f.motion->events();
+    ASSERT_LT(e.takeoff_time, e.hands_down_time);
+    ASSERT_LT(e.hands_down_time, e.hands_up_time);
+    ASSERT_LT(e.hands_up_time, e.landing_time);
+    const double on_hands = 0.5 * (e.hands_down_time + e.hands_up_time);
+    EXPECT_EQ(f.motion->PhaseAt(on_hands), io::Phase::kOther);
+    const Keypoints k = KeypointsFromPose(f.skeleton, f.motion->PoseAt(on_hands));
+    // Upside down: wrists near the floor, feet high above it.
+    EXPECT_LT(std::min(k[static_cast<int>(Keypoint::kLeftWrist)].z(),
+                       k[static_cast<int>(Keypoint::kRightWrist)].z()),
+              0.25);
+    EXPECT_GT(k[static_cast<int>(Keypoint::kLeftToe)].z(), 1.0);
+    // A whole backward turn from feet to feet, upright at the end.
+    EXPECT_NEAR(TrunkRotationDeg(f, e.takeoff_time, f.motion->duration()), 360.0, 20.0) << seed;
+  }
 }
 
 TEST(SkillMotion, SameSeedGivesTheSameMotion) {

@@ -89,8 +89,13 @@ std::vector<io::JumpRecord> AuthoredMotion::TruthJumps(double fps, int frames) c
   jump.takeoff_angle_deg = RadToDeg(std::atan2(v.z(), horizontal));
   jump.height_m = v.z() * v.z() / (2 * kGravity);
   jump.height_from_flight_time_m = kGravity * flight * flight / 8;
-  jump.com_peak_height_m = e.takeoff_com.z() + jump.height_m;
-  jump.distance_m = horizontal * flight;
+  // Peak and distance of the actual COM (a flic-flac's flight is two arcs).
+  double peak = e.takeoff_com.z() + jump.height_m;
+  if (e.hands_down_time > 0) {
+    for (double t = e.takeoff_time; t < e.landing_time; t += 0.001) peak = std::max(peak, motion_.ComAt(t).z());
+  }
+  jump.com_peak_height_m = peak;
+  jump.distance_m = (motion_.ComAt(e.landing_time) - e.takeoff_com).head<2>().norm();
   const Eigen::Vector2d rotation = IntegratedRotation(*this, e.takeoff_time, e.landing_time);
   jump.somersault_deg = RadToDeg(rotation[0]);
   jump.twist_deg = RadToDeg(rotation[1]);

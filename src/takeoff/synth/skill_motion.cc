@@ -206,7 +206,8 @@ SkillParameters SampleSkillParameters(Skill skill, std::mt19937* rng) {
       break;
     case Skill::kFlicFlac:
       s.takeoff_speed = Uniform(rng, 3.0, 3.6);
-      s.takeoff_angle = DegToRad(Uniform(rng, 130, 145));  // strongly backward
+      s.takeoff_speed = Uniform(rng, 3.3, 3.8);
+      s.takeoff_angle = DegToRad(Uniform(rng, 118, 128));  // backward
       s.somersault = DegToRad(360);
       s.crouch_depth = DegToRad(Uniform(rng, 50, 70));
       break;
@@ -242,37 +243,111 @@ SkillMotion::SkillMotion(const SkillParameters& parameters, const Skeleton& skel
   events_.takeoff_velocity = s.takeoff_speed * (std::cos(s.takeoff_angle) * forward +
                                                 std::sin(s.takeoff_angle) * Eigen::Vector3d::UnitZ());
   nominal_flight_ = 2.0 * events_.takeoff_velocity.z() / kGravity;
+  const double kNotYet = 1e9;
+  events_.landing_time = kNotYet;
+  double landing_search_from = events_.takeoff_time + 0.5 * nominal_flight_;
+  if (s.skill == Skill::kFlicFlac) {
+    // Handstand height: the flight shape turned upside down on its fingertips.
+    hand_support_ = true;
+    Pose inverted = ShapeAt(events_.takeoff_time - 1e-9);
+    inverted.joint_angles = FlightShape(s).angles();
+    const Eigen::Quaterniond upside_down =
+        Eigen::AngleAxisd(s.facing, Eigen::Vector3d::UnitZ()) *
+        Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+    const Eigen::AngleAxisd aa(upside_down);
+    inverted.root_rotation = aa.axis() * aa.angle();
+    const double handstand_com = ComOffset(inverted).z() - LowestHandHeight(inverted);
+    const double vz = events_.takeoff_velocity.z();
+    const double disc = vz * vz + 2 * kGravity * (events_.takeoff_com.z() - handstand_com);
+    if (disc < 0) throw LogicError("synth: flic-flac take-off too weak to reach the hands");
+    first_flight_nominal_ = (vz + std::sqrt(disc)) / kGravity;
+    somersault_rate_ = DegToRad(180) / first_flight_nominal_;
+    events_.hands_down_time = events_.hands_up_time = kNotYet;
+    events_.hands_down_time = FirstTouch(events_.takeoff_time + 0.05, 2.0, [&](double t) {
+      const Pose pose = InFlight(t);
+      if (LowestSoleHeight(pose) <= 0) throw LogicError("synth: flic-flac feet touch before the hands");
+      return LowestHandHeight(pose);
+    });
+    hands_xy_ = HandsXy(InFlight(events_.hands_down_time));
+    events_.hands_up_time = events_.hands_down_time + 0.14;
+    rotation_hands_up_ = somersault_rate_ * (events_.hands_up_time - events_.takeoff_time);
+    // Second flight: from the hands, backwards and up.
+    const Eigen::Vector3d forward(-std::sin(s.facing), std::cos(s.facing), 0.0);
+    second_velocity_ = -1.3 * forward + Eigen::Vector3d(0, 0, 1.6);
+    second_flight_nominal_ = 2.0 * second_velocity_.z() / kGravity;
+    const Pose off_hands = PlantedOnHands(ShapeAt(events_.hands_up_time), hands_xy_);
+    second_com_ = off_hands.root_position + ComOffset(off_hands);
+    landing_search_from = events_.hands_up_time + 0.1;
+  }
 
   // Landing: the first instant after the flight's middle when a sole touches.
-  double lo = events_.takeoff_time + 0.5 * nominal_flight_;
-  double hi = lo;
-  if (LowestSoleHeight(InFlight(lo)) <= 0) {
+  if (LowestSoleHeight(InFlight(landing_search_from)) <= 0) {
     throw LogicError("synth: body below the floor in mid-flight");
   }
-  while (LowestSoleHeight(InFlight(hi)) > 0) {
-    lo = hi;
-    hi += 0.005;
-    TAKEOFF_CHECK(hi < events_.takeoff_time + 3.0 * nominal_flight_ + 1.0);
-  }
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (LowestSoleHeight(InFlight(mid)) > 0 ? lo : hi) = mid;
-  }
-  events_.landing_time = hi;
+  events_.landing_time = FirstTouch(landing_search_from, 3.0 * nominal_flight_ + 1.0,
+                                    [&](double t) { return LowestSoleHeight(InFlight(t)); });
   landing_support_xy_ = SupportPointXy(InFlight(events_.landing_time));
   landed_absorb_ = events_.landing_time + 0.25;
   events_.end_time = landed_absorb_ + 0.55;
   duration_ = events_.end_time + 0.4;
 }
 
+template <typename Height>
+double SkillMotion::FirstTouch(double from, double limit, Height&& height) const {
+  double lo = from;
+  double hi = from;
+  while (height(hi) > 0) {
+    lo = hi;
+    hi += 0.005;
+    TAKEOFF_CHECK(hi < from + limit);
+  }
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (height(mid) > 0 ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+Eigen::Vector2d SkillMotion::HandsXy(const Pose& pose) const {
+  const SegmentPoses segments = ForwardKinematics(skeleton_, pose);
+  Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+  for (Segment hand : {Segment::kLeftHand, Segment::kRightHand}) {
+    mid += 0.5 * PointInWorld(segments, hand, skeleton_.geometry(hand).spine_end);
+  }
+  return mid.head<2>();
+}
+
+Pose SkillMotion::PlantedOnHands(Pose pose, const Eigen::Vector2d& hands_xy) const {
+  pose.root_position.setZero();
+  const Eigen::Vector2d hands = HandsXy(pose);
+  const double lowest = LowestHandHeight(pose);
+  pose.root_position = Eigen::Vector3d(hands_xy.x() - hands.x(), hands_xy.y() - hands.y(), -lowest);
+  return pose;
+}
+
 Eigen::Vector2d SkillMotion::RotationAt(double t) const {
   const SkillParameters& s = parameters_;
   if (t < events_.takeoff_time) return Eigen::Vector2d::Zero();
-  // Most of the rotation while the body is compact, complete before landing.
-  const double u = std::min(t, events_.landing_time > 0 ? events_.landing_time : t) - events_.takeoff_time;
-  const double x = u / nominal_flight_;
-  return Eigen::Vector2d(s.somersault * Smoothstep((x - 0.05) / 0.85),
-                         s.twist * Smoothstep((x - 0.15) / 0.65));
+  auto in_air = [&](double at) -> Eigen::Vector2d {
+    if (hand_support_) {
+      // Constant rate through the first flight and the hand support, then
+      // the rest of the turn, complete before the feet come down.
+      if (at < events_.hands_up_time) {
+        return Eigen::Vector2d(somersault_rate_ * (at - events_.takeoff_time), 0.0);
+      }
+      const double x = (at - events_.hands_up_time) / (0.75 * second_flight_nominal_);
+      return Eigen::Vector2d(rotation_hands_up_ + (s.somersault - rotation_hands_up_) * Smoothstep(x), 0.0);
+    }
+    // Most of the rotation while the body is compact, complete before landing.
+    const double x = (at - events_.takeoff_time) / nominal_flight_;
+    return Eigen::Vector2d(s.somersault * Smoothstep((x - 0.05) / 0.85),
+                           s.twist * Smoothstep((x - 0.15) / 0.65));
+  };
+  if (t < events_.landing_time) return in_air(t);
+  // On the floor again: whatever turn is left is finished while landing.
+  const Eigen::Vector2d at_landing = in_air(events_.landing_time);
+  const Eigen::Vector2d target(s.somersault, s.twist);
+  return at_landing + (target - at_landing) * Smoothstep((t - events_.landing_time) / 0.25);
 }
 
 Pose SkillMotion::ShapeAt(double t) const {
@@ -311,6 +386,22 @@ Pose SkillMotion::ShapeAt(double t) const {
   } else if (t < t_to) {
     pose.joint_angles =
         Blend(crouch, takeoff, Smoothstep((std::min(t, t_to) - crouch_bottom_) / (t_to - crouch_bottom_)));
+  } else if (t < t_land && hand_support_) {
+    const JointVector snap = KeyPose()
+                                 .Both(Dof::kLeftShoulderFlexion, Dof::kRightShoulderFlexion, 170)
+                                 .Both(Dof::kLeftHipFlexion, Dof::kRightHipFlexion, 35)
+                                 .Set(Dof::kLumbarFlexion, 10)
+                                 .Both(Dof::kLeftAnkleDorsiflexion, Dof::kRightAnkleDorsiflexion, -30)
+                                 .angles();
+    if (t < events_.hands_down_time) {
+      pose.joint_angles = Blend(takeoff, shape, Smoothstep((t - t_to) / (0.5 * first_flight_nominal_)));
+    } else if (t < events_.hands_up_time) {
+      pose.joint_angles = Blend(shape, snap, Smoothstep((t - events_.hands_down_time) /
+                                                        (events_.hands_up_time - events_.hands_down_time)));
+    } else {
+      pose.joint_angles = Blend(snap, landing, Smoothstep((t - events_.hands_up_time) /
+                                                          (0.8 * second_flight_nominal_)));
+    }
   } else if (t < t_land) {
     const double u = (t - t_to) / nominal_flight_;  // 0 at take-off, ~1 at landing
     if (u < 0.3) {
@@ -383,15 +474,19 @@ Pose SkillMotion::Planted(Pose pose, const Eigen::Vector2d& support_xy) const {
 Pose SkillMotion::InFlight(double t) const {
   Pose pose = ShapeAt(t);
   pose.root_position.setZero();
-  const double tau = t - events_.takeoff_time;
-  const Eigen::Vector3d com = events_.takeoff_com + events_.takeoff_velocity * tau -
-                              Eigen::Vector3d(0, 0, 0.5 * kGravity * tau * tau);
+  const bool second = InSecondFlight(t);
+  const double tau = t - (second ? events_.hands_up_time : events_.takeoff_time);
+  const Eigen::Vector3d& origin = second ? second_com_ : events_.takeoff_com;
+  const Eigen::Vector3d& velocity = second ? second_velocity_ : events_.takeoff_velocity;
+  const Eigen::Vector3d com =
+      origin + velocity * tau - Eigen::Vector3d(0, 0, 0.5 * kGravity * tau * tau);
   pose.root_position = com - ComOffset(pose);
   return pose;
 }
 
 Pose SkillMotion::PoseAt(double t) const {
   t = std::clamp(t, 0.0, duration_);
+  if (OnHands(t)) return PlantedOnHands(ShapeAt(t), hands_xy_);
   if (t >= events_.takeoff_time && t < events_.landing_time) return InFlight(t);
   if (t < events_.takeoff_time) {
     Eigen::Vector2d support = takeoff_support_xy_;
@@ -412,6 +507,7 @@ io::Phase SkillMotion::PhaseAt(double t) const {
   if (t < crouch_start_) return Phase::kApproach;
   if (t < crouch_bottom_) return Phase::kCrouch;
   if (t < events_.takeoff_time) return Phase::kTakeoff;
+  if (OnHands(t)) return Phase::kOther;  // hand support of a flic-flac
   if (t < events_.landing_time) return Phase::kFlight;
   if (t < events_.end_time) return Phase::kLanding;
   return Phase::kStand;

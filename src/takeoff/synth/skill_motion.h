@@ -101,6 +101,17 @@ class SkillMotion {
   // The pose during flight (COM on the parabola).
   Pose InFlight(double t) const;
   double LowestHandHeight(const Pose& pose) const;
+  // Places the root so the fingertips are on the floor around `hands_xy`.
+  Pose PlantedOnHands(Pose pose, const Eigen::Vector2d& hands_xy) const;
+  Eigen::Vector2d HandsXy(const Pose& pose) const;
+  // First instant in (from, from + limit) when height(InFlight(t)) <= 0.
+  template <typename Height>
+  double FirstTouch(double from, double limit, Height&& height) const;
+  // Flic-flac: the second flight (hands to feet) has begun at t.
+  bool InSecondFlight(double t) const { return hand_support_ && t >= events_.hands_up_time; }
+  bool OnHands(double t) const {
+    return hand_support_ && t >= events_.hands_down_time && t < events_.hands_up_time;
+  }
 
   SkillParameters parameters_;
   Skeleton skeleton_;
@@ -113,6 +124,15 @@ class SkillMotion {
   Eigen::Vector2d takeoff_support_xy_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d landing_support_xy_ = Eigen::Vector2d::Zero();
   double approach_time_ = 0;
+  // Flic-flac hand support (the first flight ends on the hands).
+  bool hand_support_ = false;
+  double first_flight_nominal_ = 0;   // take-off to hands down, nominal
+  double second_flight_nominal_ = 0;  // hands up to feet down, nominal
+  double somersault_rate_ = 0;        // rad/s in the first flight and on the hands
+  double rotation_hands_up_ = 0;      // somersault when the hands leave the floor
+  Eigen::Vector2d hands_xy_ = Eigen::Vector2d::Zero();
+  Eigen::Vector3d second_com_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d second_velocity_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace takeoff::synth
