@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
       const takeoff::io::AnalysisFile truth =
           takeoff::eval::ReadTruthFile((clip / takeoff::eval::kTruthFileName).string());
       const auto start = std::chrono::steady_clock::now();
-      const takeoff::pipeline::PoseAnalysis result = takeoff::pipeline::AnalyzePoses(truth, options);
+      const takeoff::pipeline::PoseAnalysis result =
+          takeoff::pipeline::AnalyzePoses(truth, options);
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count();

@@ -48,7 +48,8 @@ int RunBiomech(const BiomechFlags& flags, const GlobalFlags& global) {
 Subcommand AddBiomechCommand(CLI::App& parent, const GlobalFlags& global) {
   auto flags = std::make_shared<BiomechFlags>();
   CLI::App* app = parent.add_subcommand(
-      "biomech", "Biomechanics from a pose file (truth.json or analysis.json): phases, jumps, what-if");
+      "biomech",
+      "Biomechanics from a pose file (truth.json or analysis.json): phases, jumps, what-if");
   app->add_option("--poses", flags->poses, "File whose frames carry keypoints_3d and com")
       ->required();
   app->add_option("--out", flags->out, "analysis.json to write (atomically)")->required();

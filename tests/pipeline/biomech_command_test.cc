@@ -40,12 +40,14 @@ ProgramRun Takeoff(const TempDir& dir, const std::string& args) {
   return run;
 }
 
-int Lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+int Lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
 
 TEST(BiomechCommand, MissingFileIsBadInputWithOneLine) {
   TempDir dir;
-  const ProgramRun run =
-      Takeoff(dir, "biomech --poses '" + dir.File("nope.json") + "' --out '" + dir.File("a.json") + "'");
+  const ProgramRun run = Takeoff(
+      dir, "biomech --poses '" + dir.File("nope.json") + "' --out '" + dir.File("a.json") + "'");
   EXPECT_EQ(run.exit_code, 3) << run.err;
   EXPECT_EQ(Lines(run.err), 1) << run.err;
   EXPECT_NE(run.err.find("nope.json"), std::string::npos) << run.err;
@@ -55,8 +57,8 @@ TEST(BiomechCommand, MissingFileIsBadInputWithOneLine) {
 TEST(BiomechCommand, MalformedFileIsBadInputWithOneLine) {
   TempDir dir;
   std::ofstream(dir.File("bad.json")) << "{\"format\": \"takeoff-truth\", \"frames\": [";
-  const ProgramRun run =
-      Takeoff(dir, "biomech --poses '" + dir.File("bad.json") + "' --out '" + dir.File("a.json") + "'");
+  const ProgramRun run = Takeoff(
+      dir, "biomech --poses '" + dir.File("bad.json") + "' --out '" + dir.File("a.json") + "'");
   EXPECT_EQ(run.exit_code, 3) << run.err;
   EXPECT_EQ(Lines(run.err), 1) << run.err;
   EXPECT_FALSE(std::ifstream(dir.File("a.json")).good());
@@ -74,8 +76,8 @@ TEST(BiomechCommand, WritesAnAnalysisOfAPoseFile) {
   const io::AnalysisFile poses =
       testing::PoseFileOf(testing::MakeSyntheticSeries(testing::SyntheticSeriesSpec{}));
   io::WriteAnalysisFile(dir.File("truth.json"), poses);
-  const ProgramRun run = Takeoff(dir, "-q biomech --poses '" + dir.File("truth.json") + "' --out '" +
-                                          dir.File("analysis.json") + "'");
+  const ProgramRun run = Takeoff(dir, "-q biomech --poses '" + dir.File("truth.json") +
+                                          "' --out '" + dir.File("analysis.json") + "'");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.err, "");
   const io::AnalysisFile analysis = io::ReadAnalysisFile(dir.File("analysis.json"));

@@ -83,7 +83,8 @@ TEST(AnalyzePoses, NoFlightGivesNoJumps) {
   SyntheticSeriesSpec spec;
   spec.jumps.clear();
   spec.stand_after_s = 2.0;
-  const PoseAnalysis result = AnalyzePoses(PoseFileOf(MakeSyntheticSeries(spec)), PoseAnalysisOptions{});
+  const PoseAnalysis result =
+      AnalyzePoses(PoseFileOf(MakeSyntheticSeries(spec)), PoseAnalysisOptions{});
   EXPECT_TRUE(result.summary.success);
   EXPECT_TRUE(result.analysis.jumps.empty());
   EXPECT_EQ(result.summary.num_jumps, 0);

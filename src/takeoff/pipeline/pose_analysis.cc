@@ -69,7 +69,8 @@ io::JumpRecord ToJumpRecord(const JumpMetrics& m, const std::vector<io::JumpReco
   j.landing_frame = std::max(m.landing_frame, m.takeoff_frame);
   j.start_frame = m.start_frame >= 0 ? std::min(m.start_frame, m.takeoff_frame) : m.takeoff_frame;
   j.end_frame = std::max<int64_t>(m.end_frame, j.landing_frame);
-  if (const io::JumpRecord* known = OverlappingJump(input_jumps, j.takeoff_frame, j.landing_frame)) {
+  if (const io::JumpRecord* known =
+          OverlappingJump(input_jumps, j.takeoff_frame, j.landing_frame)) {
     j.skill = known->skill;
     j.skill_confidence = known->skill_confidence;
   } else {

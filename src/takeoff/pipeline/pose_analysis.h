@@ -41,13 +41,13 @@ struct PoseAnalysisOptions {
 
 // Summary of AnalyzePoses().
 struct PoseAnalysisSummary {
-  bool success = false;        // false only when no frame carried a usable pose
-  std::string message;         // one line: what was found, or why nothing was
-  int num_frames = 0;          // frames in the input
-  int num_valid_frames = 0;    // frames the biomechanics used
-  int num_jumps = 0;           // jumps found
+  bool success = false;              // false only when no frame carried a usable pose
+  std::string message;               // one line: what was found, or why nothing was
+  int num_frames = 0;                // frames in the input
+  int num_valid_frames = 0;          // frames the biomechanics used
+  int num_jumps = 0;                 // jumps found
   int num_jumps_on_lost_frames = 0;  // of those, jumps whose flight holds lost frames
-  double elapsed_s = 0.0;      // wall time
+  double elapsed_s = 0.0;            // wall time
 };
 
 // Result of AnalyzePoses().
