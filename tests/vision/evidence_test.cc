@@ -63,7 +63,13 @@ TEST(EvidenceExtractor, FindsAPersonAndFillsEveryBuffer) {
 }
 
 TEST(EvidenceExtractor, CameraPanIsFlagged) {
-  const cv::Mat scene = MakeBackground(kSize);
+  // A tiled room, so that a pan changes much of the picture.
+  cv::Mat scene = MakeBackground(kSize);
+  for (int y = 0; y < kSize.height; y += 8) {
+    for (int x = (y / 8) % 2 * 8; x < kSize.width; x += 16) {
+      scene(cv::Rect(x, y, 8, 8) & cv::Rect(0, 0, kSize.width, kSize.height)) *= 0.6;
+    }
+  }
   cv::RNG rng(3);
   EvidenceExtractor extractor(LearnEmpty(scene, rng));
   const cv::Mat pan = (cv::Mat_<double>(2, 3) << 1, 0, 6, 0, 1, 0);

@@ -79,7 +79,7 @@ struct EvidenceOptions {
   float fragment_margin = 0.15f;     // fragments within this share of the athlete's box size
                                      // of the box are kept with it, >= 0
   float max_camera_shift_px = 1.5f;  // larger global shifts flag a moving camera, > 0
-  float min_changed_fraction = 0.1f; // ... when at least this share of pixels differs, [0, 1]
+  float min_changed_fraction = 0.3f; // ... when at least this share of pixels differs, [0, 1]
   float max_brightness_change = 0.15f;  // |ratio - 1| above this flags a lighting change, > 0
   bool compensate_gain = true;       // scale the background by the brightness ratio
   float update_rate = 0.0f;          // live cameras: blend rate of background pixels, [0, 1)
