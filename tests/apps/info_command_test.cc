@@ -9,39 +9,19 @@
 #include <sstream>
 
 #include "takeoff/io/video_sink.h"
-#include "tests/io/temp_dir.h"
+#include "tests/testing/takeoff_program.h"
 
 namespace takeoff {
 namespace {
 
 using testing::TempDir;
 
-struct ProgramRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using testing::ProgramRun;
+using testing::Quote;
+using testing::Slurp;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Runs `takeoff <args>` (args already shell-quoted) and captures everything.
-ProgramRun Takeoff(const TempDir& dir, const std::string& args) {
-  const std::string command = std::string("'") + TAKEOFF_BINARY + "' " + args + " >'" +
-                              dir.File("stdout") + "' 2>'" + dir.File("stderr") + "' </dev/null";
-  const int status = std::system(command.c_str());
-  ProgramRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = Slurp(dir.File("stdout"));
-  run.err = Slurp(dir.File("stderr"));
-  return run;
-}
-
-std::string Quote(const std::string& path) { return "'" + path + "'"; }
+// Runs `takeoff <args>`.
+ProgramRun Takeoff(const TempDir& dir, const std::string& args) { return testing::RunTakeoff(dir, args); }
 
 std::string MakeClip(const TempDir& dir, const std::string& name, int frames, bool noise) {
   io::VideoSink sink(dir.File(name), 64, 48, 30.0);

@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "tests/io/temp_dir.h"
+#include "tests/testing/temp_dir.h"
 #include "takeoff/core/error.h"
 
 namespace takeoff::io {

@@ -4,7 +4,7 @@
 #include <signal.h>
 #include <sys/resource.h>
 
-#include "tests/io/temp_dir.h"
+#include "tests/testing/temp_dir.h"
 #include "takeoff/core/error.h"
 
 namespace takeoff::io {

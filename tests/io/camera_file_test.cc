@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "tests/io/temp_dir.h"
+#include "tests/testing/temp_dir.h"
 #include "takeoff/core/error.h"
 
 namespace takeoff::io {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "tests/io/temp_dir.h"
+#include "tests/testing/temp_dir.h"
 #include "takeoff/core/error.h"
 #include "takeoff/io/video_probe.h"
 #include "takeoff/io/video_sink.h"

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "tests/io/temp_dir.h"
+#include "tests/testing/takeoff_program.h"
 #include "tests/pipeline/pose_file.h"
 
 namespace takeoff {
@@ -17,32 +17,11 @@ namespace {
 
 using testing::TempDir;
 
-struct ProgramRun {
-  int exit_code = -1;
-  std::string err;
-};
+using testing::Lines;
+using testing::ProgramRun;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Runs `takeoff <args>` (args already shell-quoted).
-ProgramRun Takeoff(const TempDir& dir, const std::string& args) {
-  const std::string command = std::string("'") + TAKEOFF_BINARY + "' " + args + " >/dev/null 2>'" +
-                              dir.File("stderr") + "' </dev/null";
-  const int status = std::system(command.c_str());
-  ProgramRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.err = Slurp(dir.File("stderr"));
-  return run;
-}
-
-int Lines(const std::string& text) {
-  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-}
+// Runs `takeoff <args>`.
+ProgramRun Takeoff(const TempDir& dir, const std::string& args) { return testing::RunTakeoff(dir, args); }
 
 TEST(BiomechCommand, MissingFileIsBadInputWithOneLine) {
   TempDir dir;
