@@ -24,7 +24,11 @@ std::string OneOf(const std::array<std::string_view, N>& names) {
   std::string text = "one of ";
   for (size_t i = 0; i < N; ++i) {
     if (i > 0) text += i + 1 == N ? " or " : ", ";
-    text += "\"" + std::string(names[i]) + "\"";
+    // Appended piecewise: `"\"" + std::string(...)` trips GCC 12's false
+    // -Wrestrict (GCC bug 105329).
+    text += '"';
+    text += names[i];
+    text += '"';
   }
   return text;
 }
