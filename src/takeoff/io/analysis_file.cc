@@ -91,7 +91,10 @@ void ReadKeypointNames(const JsonCursor& c) {
   for (size_t i = 0; i < static_cast<size_t>(kNumKeypoints); ++i) {
     const JsonCursor name = c.Element(i);
     if (!name.value().is_string() || name.value().get_ref<const std::string&>() != kKeypointNames[i]) {
-      name.Fail("\"" + std::string(kKeypointNames[i]) + "\" (formats.md keypoint order)");
+      std::string expected = "\"";  // built piecewise, see OneOf
+      expected += kKeypointNames[i];
+      expected += "\" (formats.md keypoint order)";
+      name.Fail(expected);
     }
   }
 }
