@@ -140,6 +140,13 @@ std::vector<io::JumpRecord> CapturedMotion::TruthJumps(double fps, int frames) c
     while (start > 0 && phase_[start - 1] != io::Phase::kStand && phase_[start - 1] != io::Phase::kLanding) --start;
     jump.start_frame = static_cast<int64_t>(std::llround(start * dt * fps));
     jump.end_frame = std::min<int64_t>(frames - 1, std::llround((f.last * dt + kLandingPhase) * fps));
+    // A contact shorter than a video frame between two flights: the frames
+    // of the two jumps must not interleave.
+    if (!jumps.empty()) {
+      jump.takeoff_frame = std::max(jump.takeoff_frame, jumps.back().landing_frame);
+      jump.landing_frame = std::max(jump.landing_frame, jump.takeoff_frame);
+      jump.start_frame = std::max(jump.start_frame, jumps.back().landing_frame);
+    }
     jump.start_frame = std::min(jump.start_frame, jump.takeoff_frame);
     jump.end_frame = std::max(jump.end_frame, std::min<int64_t>(frames - 1, jump.landing_frame));
     // Ballistic fit with g fixed over the samples of the flight.
