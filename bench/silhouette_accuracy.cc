@@ -4,7 +4,9 @@
 // prints the mean per-frame IoU against the true masks, then the mean over
 // clips and the worst clip.
 //
-// Usage: silhouette_accuracy DEVSET_DIR   (e.g. out/devset)
+// Usage: silhouette_accuracy DEVSET_DIR [DUMP_DIR]   (e.g. out/devset)
+// With DUMP_DIR, writes each clip's learned background and every 10th frame
+// beside its error map (white: hit, red: missed, blue: extra).
 // A frame whose true and computed silhouettes are both empty scores 1.
 
 #include <algorithm>
@@ -37,7 +39,7 @@ double Iou(const cv::Mat& a, const cv::Mat& b) {
   return uni == 0 ? 1.0 : static_cast<double>(inter) / uni;
 }
 
-ClipResult RunClip(const std::filesystem::path& dir) {
+ClipResult RunClip(const std::filesystem::path& dir, const char* dump) {
   using takeoff::vision::BackgroundLearner;
   ClipResult result;
   result.name = dir.filename().string();
@@ -49,7 +51,13 @@ ClipResult RunClip(const std::filesystem::path& dir) {
     while (source->Read(&frame, nullptr)) learner.Add(frame);
   }
   const auto start = std::chrono::steady_clock::now();
-  takeoff::vision::EvidenceExtractor extractor(learner.Learn());
+  const takeoff::vision::BackgroundModel model = learner.Learn();
+  takeoff::vision::EvidenceExtractor extractor(model);
+  if (dump != nullptr) {
+    cv::Mat bg;
+    model.mean().convertTo(bg, CV_8UC3);
+    cv::imwrite(std::string(dump) + "/" + result.name + "_bg.png", bg);
+  }
   takeoff::vision::Evidence evidence;
   auto source = takeoff::io::OpenVideo(video);
   double sum = 0;
@@ -60,6 +68,16 @@ ClipResult RunClip(const std::filesystem::path& dir) {
     const cv::Mat truth = cv::imread((dir / "masks" / name).string(), cv::IMREAD_GRAYSCALE);
     if (truth.empty()) throw takeoff::InputError("missing true mask " + (dir / "masks" / name).string());
     const double iou = Iou(evidence.silhouette > 0, truth > 0);
+    if (dump != nullptr && result.frames % 10 == 0) {
+      // frame | computed (white) over truth (red where missed, blue where extra)
+      cv::Mat overlay(frame.size(), CV_8UC3, cv::Scalar::all(0));
+      overlay.setTo(cv::Scalar(255, 255, 255), (evidence.silhouette > 0) & (truth > 0));
+      overlay.setTo(cv::Scalar(0, 0, 255), (evidence.silhouette == 0) & (truth > 0));
+      overlay.setTo(cv::Scalar(255, 0, 0), (evidence.silhouette > 0) & (truth == 0));
+      cv::Mat both;
+      cv::hconcat(frame, overlay, both);
+      cv::imwrite(std::string(dump) + "/" + result.name + "_" + name, both);
+    }
     sum += iou;
     result.worst_frame = std::min(result.worst_frame, iou);
     ++result.frames;
@@ -74,8 +92,8 @@ ClipResult RunClip(const std::filesystem::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: silhouette_accuracy DEVSET_DIR\n");
+  if (argc != 2 && argc != 3) {
+    std::fprintf(stderr, "usage: silhouette_accuracy DEVSET_DIR [DUMP_DIR]\n");
     return 2;
   }
   try {
@@ -89,7 +107,7 @@ int main(int argc, char** argv) {
     double sum = 0, worst = 1;
     std::string worst_name;
     for (const auto& dir : clips) {
-      const ClipResult r = RunClip(dir);
+      const ClipResult r = RunClip(dir, argc == 3 ? argv[2] : nullptr);
       std::printf("%-28s %7.4f %11.4f %7d %8.1f\n", r.name.c_str(), r.iou, r.worst_frame,
                   r.frames, r.fps);
       std::fflush(stdout);

@@ -119,34 +119,30 @@ void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidenc
     uint8_t* weak = weak_.ptr<uint8_t>(y);
     for (int x = 0; x < bgr.cols; ++x) {
       float d2 = 0.0f, v[3], m[3], w[3];
-      float sw = 0.0f, sb = 0.0f, sbb = 0.0f, si = 0.0f, sib = 0.0f, sum_v = 0.0f, sum_m = 0.0f;
+      float sbb = 0.0f, sib = 0.0f, sum_v = 0.0f, sum_m = 0.0f;
       for (int c = 0; c < 3; ++c) {
         v[c] = in[3 * x + c];
         m[c] = gain * mean[3 * x + c];
         w[c] = 1.0f / (sigma[3 * x + c] * sigma[3 * x + c]);
         const float d = v[c] - m[c];
         d2 += d * d * w[c];
-        sw += w[c];
-        sb += w[c] * m[c];
         sbb += w[c] * m[c] * m[c];
-        si += w[c] * v[c];
         sib += w[c] * v[c] * m[c];
         sum_v += v[c];
         sum_m += m[c];
       }
       if (d2 > weak2 && sum_m > 0.0f) {
-        // Shadow: darker by a ratio in [lo, hi], with the background's hue:
-        // frame = a * background + b * grey (hue is invariant to both), to
-        // within the noise. The offset covers ambient light of another
-        // colour and camera black levels, the proportional model's failure.
+        // Shadow: darker by a ratio in [lo, hi] with the background's
+        // colour, frame = a * background to within the noise (two degrees of
+        // freedom left). An extra grey offset (frame = a * bg + b) leaves
+        // one, and then any darker, similar-hued clothing passes as shadow:
+        // on the dev set it cost more than having no shadow test at all.
         const float ratio = sum_v / sum_m;
-        const float det = sbb * sw - sb * sb;
-        if (ratio >= lo && ratio <= hi && det > 1e-6f) {
-          const float a = (sib * sw - si * sb) / det;
-          const float off = (sbb * si - sb * sib) / det;
+        if (ratio >= lo && ratio <= hi && sbb > 1e-6f) {
+          const float a = sib / sbb;
           float r2 = 0.0f;
           for (int c = 0; c < 3; ++c) {
-            const float d = v[c] - a * m[c] - off;
+            const float d = v[c] - a * m[c];
             r2 += d * d * w[c];
           }
           if (a > 0.0f && r2 < chroma2) d2 = r2;
