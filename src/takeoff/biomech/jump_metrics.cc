@@ -55,6 +55,70 @@ std::optional<double> ParabolaInstant(const BodySeries& series, const FootContac
   return Median(instants);
 }
 
+// Sub-frame instant from each foot keypoint's own trajectory: its height
+// relative to the fitted COM, r(t) = z_k(t) − z_fit(t), is extrapolated from
+// the first (`rising`) or last airborne frames where that keypoint is proved
+// off the floor, by a polynomial of degree `order` through order + 1 frames,
+// and the instant solves z_fit(t) + r(t) = reference height of k. Rising:
+// the latest keypoint instant (the last foot point to leave); falling: the
+// earliest (the first to touch). `edge` is the last contact frame (rising)
+// or the first contact frame (falling); the root is searched between the
+// sample `search` frames beyond it and the nearest proving frame.
+std::optional<double> ExtrapolatedInstant(const BodySeries& series,
+                                          const FootContactSeries& contact,
+                                          const BallisticFit& fit, int edge, int first_air,
+                                          int last_air, bool rising,
+                                          const JumpMetricsOptions& options) {
+  const int order = options.instant_extrapolation_order;
+  const int n = series.size();
+  std::optional<double> result;
+  for (int k = 0; k < 4; ++k) {
+    std::vector<double> ts, rs;
+    const int step = rising ? 1 : -1;
+    for (int f = rising ? first_air : last_air;
+         f >= first_air && f <= last_air && static_cast<int>(ts.size()) <= order; f += step) {
+      const BodySample& s = series.samples[f];
+      if (!s.valid) break;
+      const double clearance = contact.Clearance(s, k);
+      if (clearance < options.liftoff_min_clearance_m) {
+        if (ts.empty()) continue;
+        break;
+      }
+      ts.push_back(s.time_s);
+      rs.push_back(s.at(kFootKeypoints[k]).z() - fit.PositionAt(s.time_s).z());
+    }
+    if (static_cast<int>(ts.size()) <= order) continue;
+    // Lagrange polynomial through (ts, rs).
+    auto r = [&](double t) {
+      double sum = 0.0;
+      for (size_t i = 0; i < ts.size(); ++i) {
+        double term = rs[i];
+        for (size_t j = 0; j < ts.size(); ++j) {
+          if (j != i) term *= (t - ts[j]) / (ts[i] - ts[j]);
+        }
+        sum += term;
+      }
+      return sum;
+    };
+    auto clearance_at = [&](double t) {
+      return fit.PositionAt(t).z() + r(t) - contact.reference_height_m[k];
+    };
+    const int far_frame =
+        std::clamp(edge - step * (options.instant_search_frames - 1), 0, n - 1);
+    double near_t = ts.front();
+    double far_t = series.samples[far_frame].time_s;
+    if (clearance_at(near_t) <= 0.0) continue;
+    if (clearance_at(far_t) > 0.0) continue;  // no crossing in reach
+    for (int i = 0; i < 60; ++i) {  // bisection: far side below the floor, near side above
+      const double mid = 0.5 * (near_t + far_t);
+      (clearance_at(mid) > 0.0 ? near_t : far_t) = mid;
+    }
+    const double instant = 0.5 * (near_t + far_t);
+    if (!result || (rising ? instant > *result : instant < *result)) result = instant;
+  }
+  return result;
+}
+
 // Interpolated instant where the raw clearance crosses the lift-off
 // clearance between the last frame below it and the first frame above it
 // (`rising`), or the reverse, searching frames [begin, end].
@@ -122,6 +186,9 @@ void JumpMetricsOptions::Check() const {
               "liftoff_min_clearance_m > 0");
   CheckOption(liftoff_max_clearance_m > liftoff_min_clearance_m, "liftoff_max_clearance_m",
               liftoff_max_clearance_m, "liftoff_max_clearance_m > liftoff_min_clearance_m");
+  CheckOption(instant_extrapolation_order >= -1 && instant_extrapolation_order <= 2,
+              "instant_extrapolation_order", instant_extrapolation_order,
+              "-1 <= instant_extrapolation_order <= 2");
   CheckOption(instant_search_frames >= 1, "instant_search_frames", instant_search_frames,
               "instant_search_frames >= 1");
 }
@@ -181,10 +248,21 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
 
     // Sub-frame instants.
     const int search = options.instant_search_frames;
-    const std::optional<double> takeoff_instant = ParabolaInstant(
-        series, contact, fit, a - search + 1, fit_frames.front() + search - 1, true, options);
-    const std::optional<double> landing_instant = ParabolaInstant(
-        series, contact, fit, fit_frames.back() - search + 1, b + search - 1, false, options);
+    std::optional<double> takeoff_instant, landing_instant;
+    if (options.instant_extrapolation_order >= 0) {
+      takeoff_instant =
+          ExtrapolatedInstant(series, contact, fit, a, a + 1, b - 1, true, options);
+      landing_instant =
+          ExtrapolatedInstant(series, contact, fit, b, a + 1, b - 1, false, options);
+    }
+    if (!takeoff_instant) {
+      takeoff_instant = ParabolaInstant(series, contact, fit, a - search + 1,
+                                        fit_frames.front() + search - 1, true, options);
+    }
+    if (!landing_instant) {
+      landing_instant = ParabolaInstant(series, contact, fit, fit_frames.back() - search + 1,
+                                        b + search - 1, false, options);
+    }
     jump.takeoff_method =
         takeoff_instant ? InstantMethod::kFlightParabola : InstantMethod::kThresholdCrossing;
     jump.landing_method =

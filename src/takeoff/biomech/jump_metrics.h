@@ -43,6 +43,10 @@ struct JumpMetricsOptions {
   double liftoff_min_clearance_m = 0.025;      // foot clearance that proves a foot is off; > 0
   double liftoff_max_clearance_m = 0.15;       // beyond it the feet no longer move with the COM
   int instant_search_frames = 3;  // frames searched either side of the contact edge; >= 1
+  // Degree of the extrapolation of each foot point's height relative to the
+  // fitted COM back to the floor (ExtrapolatedInstant, docs/biomechanics.md);
+  // -1: only the rigid-feet rule. In [-1, 2].
+  int instant_extrapolation_order = 0;
   void Check() const;             // throws InvalidOptions naming the field
 };
 
