@@ -119,6 +119,31 @@ TEST(SkillMotion, FeetAreOnTheFloorBeforeTakeoffAndAtLanding) {
   }
 }
 
+TEST(SkillMotion, BodyIsContinuousAtEveryContactChange) {
+  for (Skill skill : kSkills) {
+    Fixture f(skill, 6);
+    const JumpEvents& e = f.motion->events();
+    std::vector<double> changes = {e.takeoff_time, e.landing_time};
+    if (skill == Skill::kFlicFlac) changes.insert(changes.end(), {e.hands_down_time, e.hands_up_time});
+    for (double t : changes) {
+      const Keypoints before = KeypointsFromPose(f.skeleton, f.motion->PoseAt(t - 1e-7));
+      const Keypoints after = KeypointsFromPose(f.skeleton, f.motion->PoseAt(t + 1e-7));
+      for (int k = 0; k < kNumKeypoints; ++k) {
+        ASSERT_LT((before[k] - after[k]).norm(), 1e-3) << (before[k] - after[k]).transpose()
+            << io::kSkillNames[static_cast<int>(skill)] << " keypoint " << k << " at t=" << t;
+      }
+    }
+    // The landing COM lies on the flight's parabola.
+    if (skill != Skill::kFlicFlac) {
+      const double flight = e.landing_time - e.takeoff_time;
+      const Eigen::Vector3d on_parabola = e.takeoff_com + e.takeoff_velocity * flight -
+                                          Eigen::Vector3d(0, 0, 0.5 * kGravity * flight * flight);
+      EXPECT_LT((f.motion->ComAt(e.landing_time) - on_parabola).norm(), 1e-3)
+          << io::kSkillNames[static_cast<int>(skill)];
+    }
+  }
+}
+
 TEST(SkillMotion, JointAnglesStayWithinAnatomicalLimits) {
   for (Skill skill : kSkills) {
     Fixture f(skill, 4);

@@ -286,9 +286,10 @@ SkillMotion::SkillMotion(const SkillParameters& parameters, const Skeleton& skel
   }
   events_.landing_time = FirstTouch(landing_search_from, 3.0 * nominal_flight_ + 1.0,
                                     [&](double t) { return LowestSoleHeight(InFlight(t)); });
-  landing_support_xy_ = SupportPointXy(InFlight(events_.landing_time));
   landed_absorb_ = events_.landing_time + 0.25;
   events_.end_time = landed_absorb_ + 0.55;
+  // After the timeline is complete: ShapeAt(landing) depends on it.
+  landing_support_xy_ = SupportPointXy(InFlight(events_.landing_time));
   duration_ = events_.end_time + 0.4;
 }
 
@@ -412,7 +413,9 @@ Pose SkillMotion::ShapeAt(double t) const {
       pose.joint_angles = Blend(shape, landing, Smoothstep((u - 0.62) / 0.3));
     }
   } else if (t < landed_absorb_) {
-    pose.joint_angles = Blend(landing, absorb, Smoothstep((t - t_land) / (landed_absorb_ - t_land)));
+    // From the shape the flight ended in (continuous at touch-down).
+    const JointVector touchdown = ShapeAt(t_land - 1e-9).joint_angles;
+    pose.joint_angles = Blend(touchdown, absorb, Smoothstep((t - t_land) / (landed_absorb_ - t_land)));
   } else {
     pose.joint_angles = Blend(absorb, stand, Smoothstep((t - landed_absorb_) / (events_.end_time - landed_absorb_)));
   }
