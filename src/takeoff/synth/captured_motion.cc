@@ -19,10 +19,7 @@ constexpr double kApproachSpeed = 1.0;   // m/s of horizontal COM speed
 // Heels, toes and fingertips: the points that can touch the floor.
 std::array<Eigen::Vector3d, 6> ContactPoints(const Skeleton& skeleton, const Pose& pose) {
   const SegmentPoses segments = ForwardKinematics(skeleton, pose);
-  const double length = skeleton.dimension(Dimension::kFootLength);
-  const double ankle = skeleton.dimension(Dimension::kAnkleHeight);
-  const Eigen::Vector3d heel(0, -kHeelFractionOfFoot * length, -ankle);
-  const Eigen::Vector3d toe(0, (1 - kHeelFractionOfFoot) * length, -ankle);
+  const auto [heel, toe] = SolePointsInFoot(skeleton);
   return {PointInWorld(segments, Segment::kLeftFoot, heel),
           PointInWorld(segments, Segment::kLeftFoot, toe),
           PointInWorld(segments, Segment::kRightFoot, heel),

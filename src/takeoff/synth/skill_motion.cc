@@ -154,16 +154,15 @@ JointVector Blend(const JointVector& a, const JointVector& b, double w) { return
 
 bool HasRunUp(Skill skill) { return skill == Skill::kSplitLeap; }
 
-// Heel and toe of a sole, in the foot's frame (the sole lies ankle height
-// below the ankle joint centre, body/skeleton.h).
-std::array<Eigen::Vector3d, 2> SolePoints(const Skeleton& skeleton) {
+
+}  // namespace
+
+std::array<Eigen::Vector3d, 2> SolePointsInFoot(const Skeleton& skeleton) {
   const double length = skeleton.dimension(Dimension::kFootLength);
   const double ankle = skeleton.dimension(Dimension::kAnkleHeight);
   return {Eigen::Vector3d(0.0, -kHeelFractionOfFoot * length, -ankle),
           Eigen::Vector3d(0.0, (1.0 - kHeelFractionOfFoot) * length, -ankle)};
 }
-
-}  // namespace
 
 SkillParameters SampleSkillParameters(Skill skill, std::mt19937* rng) {
   SkillParameters s;
@@ -438,7 +437,7 @@ double SkillMotion::LowestSoleHeight(const Pose& pose) const {
   const SegmentPoses segments = ForwardKinematics(skeleton_, pose);
   double lowest = std::numeric_limits<double>::max();
   for (Segment foot : {Segment::kLeftFoot, Segment::kRightFoot}) {
-    for (const Eigen::Vector3d& p : SolePoints(skeleton_)) {
+    for (const Eigen::Vector3d& p : SolePointsInFoot(skeleton_)) {
       lowest = std::min(lowest, PointInWorld(segments, foot, p).z());
     }
   }

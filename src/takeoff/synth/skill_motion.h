@@ -18,6 +18,7 @@
 // To add a skill: add its key poses and rotation in SkillPlan() in
 // skill_motion.cc and its parameter ranges in SampleSkillParameters().
 
+#include <array>
 #include <optional>
 #include <random>
 #include <vector>
@@ -48,6 +49,11 @@ struct SkillParameters {
   double run_up_speed = 0.0;        // m/s, only for skills with a run-up
   Eigen::Vector2d start_xy = Eigen::Vector2d::Zero();  // where the athlete stands (world, metres)
 };
+
+// Heel and toe of a sole in the foot's own frame: the sole lies ankle height
+// below the ankle joint centre (body/skeleton.h). Shared by authored and
+// captured motion for floor contact.
+std::array<Eigen::Vector3d, 2> SolePointsInFoot(const Skeleton& skeleton);
 
 // Draws parameters for `skill` within ranges that real athletes show.
 SkillParameters SampleSkillParameters(io::Skill skill, std::mt19937* rng);
