@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "takeoff/body/skeleton.h"
+#include "takeoff/core/keypoints.h"
 #include "takeoff/geom/rigid3.h"
 
 namespace takeoff {
@@ -17,32 +18,6 @@ namespace takeoff {
 // world_from_segment for every segment, indexed by Segment.
 using SegmentPoses = std::array<Rigid3d, kNumSegments>;
 
-// Keypoints of docs/formats.md, in its order.
-enum class Keypoint : int {
-  kPelvis = 0,
-  kLeftHip,
-  kLeftKnee,
-  kLeftAnkle,
-  kLeftToe,
-  kRightHip,
-  kRightKnee,
-  kRightAnkle,
-  kRightToe,
-  kNeck,
-  kHead,
-  kLeftShoulder,
-  kLeftElbow,
-  kLeftWrist,
-  kRightShoulder,
-  kRightElbow,
-  kRightWrist,
-};
-inline constexpr int kNumKeypoints = 17;
-// formats.md names in Keypoint order.
-inline constexpr std::array<std::string_view, kNumKeypoints> kKeypointNames = {
-    "pelvis", "l_hip",      "l_knee",  "l_ankle",    "l_toe",      "r_hip",
-    "r_knee", "r_ankle",    "r_toe",   "neck",       "head",       "l_shoulder",
-    "l_elbow", "l_wrist",   "r_shoulder", "r_elbow", "r_wrist"};
 // Keypoint positions, metres, indexed by Keypoint.
 using Keypoints = std::array<Eigen::Vector3d, kNumKeypoints>;
 

@@ -9,16 +9,13 @@
 #include <optional>
 #include <string_view>
 
+#include "takeoff/core/keypoints.h"
+
 namespace takeoff::io {
 
-// Number of keypoints of the body model in every file.
-inline constexpr int kNumKeypoints = 17;
-
-// Keypoint names in the order of formats.md (index = keypoint id).
-inline constexpr std::array<std::string_view, kNumKeypoints> kKeypointNames = {
-    "pelvis",     "l_hip",   "l_knee",  "l_ankle",    "l_toe",   "r_hip",
-    "r_knee",     "r_ankle", "r_toe",   "neck",       "head",    "l_shoulder",
-    "l_elbow",    "l_wrist", "r_shoulder", "r_elbow", "r_wrist"};
+// The 17 keypoints of every file (core/keypoints.h).
+using ::takeoff::kKeypointNames;
+using ::takeoff::kNumKeypoints;
 
 // Movement phase of one frame.
 enum class Phase { kStand, kApproach, kCrouch, kTakeoff, kFlight, kLanding, kOther };

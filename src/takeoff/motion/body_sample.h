@@ -14,31 +14,9 @@
 #include <optional>
 #include <vector>
 
+#include "takeoff/core/keypoints.h"
+
 namespace takeoff {
-
-// Keypoint indices in docs/formats.md order.
-enum class Keypoint : int {
-  kPelvis = 0,
-  kLeftHip = 1,
-  kLeftKnee = 2,
-  kLeftAnkle = 3,
-  kLeftToe = 4,
-  kRightHip = 5,
-  kRightKnee = 6,
-  kRightAnkle = 7,
-  kRightToe = 8,
-  kNeck = 9,
-  kHead = 10,
-  kLeftShoulder = 11,
-  kLeftElbow = 12,
-  kLeftWrist = 13,
-  kRightShoulder = 14,
-  kRightElbow = 15,
-  kRightWrist = 16,
-};
-
-// Number of keypoints per frame.
-inline constexpr int kNumKeypoints = 17;
 
 // One frame of 3D body data.
 struct BodySample {
