@@ -23,6 +23,7 @@ struct SynthFlags {
   std::string view = "side";
   int blur_samples = 3;
   bool no_masks = false;
+  bool truth_only = false;
   std::string bvh;
   int from = 1;
   int to = -1;
@@ -65,7 +66,8 @@ int RunSynth(const SynthFlags& flags, const GlobalFlags& global) {
   if (!view) throw UsageError("--view: expected side, oblique or front, got '" + flags.view + "'");
   options.view = *view;
   options.blur_samples = flags.blur_samples;
-  options.write_masks = !flags.no_masks;
+  options.write_masks = !flags.no_masks && !flags.truth_only;
+  options.truth_only = flags.truth_only;
   if (!flags.bvh.empty() && flags.athlete_height != 0.0) {
     throw UsageError("--athlete-height cannot be combined with --bvh (the actor's own stature is used)");
   }
@@ -99,6 +101,8 @@ Subcommand AddSynthCommand(CLI::App& parent, const GlobalFlags& global) {
   app->add_option("--view", flags->view, "side, oblique or front (default side)");
   app->add_option("--blur-samples", flags->blur_samples, "Sub-frames per frame for motion blur (default 3)");
   app->add_flag("--no-masks", flags->no_masks, "Do not write masks/");
+  app->add_flag("--truth-only", flags->truth_only,
+                "Write only truth.json and camera.json (no video, no masks): for training sets");
   app->add_option("--bvh", flags->bvh, "Drive the athlete with real motion capture (BVH, CMU joint names)");
   app->add_option("--from", flags->from, "First BVH frame (default 1: CMU frame 0 is a T-pose)")
       ->check(CLI::NonNegativeNumber);

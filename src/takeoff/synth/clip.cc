@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <random>
 
 #include <opencv2/imgcodecs.hpp>
@@ -64,6 +65,54 @@ io::FrameRecord TruthFrame(int k, double fps, const ClipMotion& motion, const Sk
     f.joint_angles_deg[std::string(kReportedAngleNames[i])] = angles[i];
   }
   return f;
+}
+
+// Renders every frame of `motion` into out_dir/clip.mp4 (left open in
+// `sink`) and the masks; returns the wall time spent rendering. Draws the
+// room, outfit and noise from `rng` after the motion's draws.
+double RenderClip(const ClipOptions& options, const Camera& camera, const Skeleton& skeleton,
+                  const ClipMotion& motion, double distance, std::mt19937* rng,
+                  const std::string& out_dir, std::optional<io::VideoSink>* sink) {
+  const Room room = SampleRoom(rng, distance);
+  const Eigen::Vector3f wall_colour = room.wall;
+  const Outfit outfit = SampleOutfit(rng, wall_colour);
+  const BodyMesh mesh(skeleton, outfit);
+  const double noise_sigma = Uniform(rng, 1.0, 4.0);
+  SceneRenderer renderer(camera, room, mesh, skeleton, noise_sigma, (*rng)());
+
+  // Render.
+  const int frames = static_cast<int>(std::floor(motion.duration() * options.fps)) + 1;
+  io::VideoSinkOptions sink_options;
+  sink_options.crf = options.crf;
+  sink->emplace(out_dir + "/clip.mp4", options.width, options.height, options.fps, sink_options);
+  const std::string mask_dir = out_dir + "/masks";
+  std::error_code error;
+  if (options.write_masks) std::filesystem::create_directories(mask_dir, error);
+  std::vector<Pose> samples(options.blur_samples);
+  const double shutter_s = 0.5 / options.fps;
+  cv::Mat bgr, mask;
+  double render_seconds = 0;
+  std::vector<uchar> png;
+  for (int k = 0; k < frames; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    const double t = k / options.fps;
+    for (int s = 0; s < options.blur_samples; ++s) {
+      const double offset = options.blur_samples == 1 ? 0.0
+          : shutter_s * (static_cast<double>(s) / (options.blur_samples - 1) - 0.5);
+      samples[s] = motion.PoseAt(std::clamp(t + offset, 0.0, motion.duration()));
+    }
+    renderer.Render(samples, static_cast<size_t>(options.blur_samples / 2), &bgr, &mask);
+    render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    (*sink)->Write(bgr);
+    if (options.write_masks) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "/%04d.png", k);
+      cv::imencode(".png", mask, png);
+      io::WriteFileAtomically(mask_dir + name, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    }
+  }
+
+  return render_seconds;
 }
 
 }  // namespace
@@ -186,44 +235,12 @@ ClipSummary WriteClip(const ClipOptions& options, const std::string& out_dir) {
     motion = std::make_unique<AuthoredMotion>(parameters, skeleton, masses);
   }
 
-  const Room room = SampleRoom(&rng, distance);
-  const Eigen::Vector3f wall_colour = room.wall;
-  const Outfit outfit = SampleOutfit(&rng, wall_colour);
-  const BodyMesh mesh(skeleton, outfit);
-  const double noise_sigma = Uniform(&rng, 1.0, 4.0);
-  SceneRenderer renderer(camera, room, mesh, skeleton, noise_sigma, rng());
-
-  // Render.
   const int frames = static_cast<int>(std::floor(motion->duration() * options.fps)) + 1;
-  io::VideoSinkOptions sink_options;
-  sink_options.crf = options.crf;
-  io::VideoSink sink(out_dir + "/clip.mp4", options.width, options.height, options.fps, sink_options);
-  const std::string mask_dir = out_dir + "/masks";
-  if (options.write_masks) std::filesystem::create_directories(mask_dir, error);
-  std::vector<Pose> samples(options.blur_samples);
-  const double shutter_s = 0.5 / options.fps;
-  cv::Mat bgr, mask;
   double render_seconds = 0;
-  std::vector<uchar> png;
-  for (int k = 0; k < frames; ++k) {
-    const auto start = std::chrono::steady_clock::now();
-    const double t = k / options.fps;
-    for (int s = 0; s < options.blur_samples; ++s) {
-      const double offset = options.blur_samples == 1 ? 0.0
-          : shutter_s * (static_cast<double>(s) / (options.blur_samples - 1) - 0.5);
-      samples[s] = motion->PoseAt(std::clamp(t + offset, 0.0, motion->duration()));
-    }
-    renderer.Render(samples, static_cast<size_t>(options.blur_samples / 2), &bgr, &mask);
-    render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    sink.Write(bgr);
-    if (options.write_masks) {
-      char name[32];
-      std::snprintf(name, sizeof(name), "/%04d.png", k);
-      cv::imencode(".png", mask, png);
-      io::WriteFileAtomically(mask_dir + name, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-    }
+  std::optional<io::VideoSink> sink;
+  if (!options.truth_only) {
+    render_seconds = RenderClip(options, camera, skeleton, *motion, distance, &rng, out_dir, &sink);
   }
-
   // Truth.
   io::AnalysisFile truth;
   truth.format = io::AnalysisFormat::kTruth;
@@ -244,14 +261,14 @@ ClipSummary WriteClip(const ClipOptions& options, const std::string& out_dir) {
   }
   truth.jumps = motion->TruthJumps(options.fps, frames);
 
-  sink.Close();
+  if (sink) sink->Close();
   io::WriteCameraFile(out_dir + "/camera.json", camera_file);
   io::WriteAnalysisFile(out_dir + "/truth.json", truth);
   ClipSummary summary;
   summary.frames = frames;
   summary.duration_s = frames / options.fps;
   summary.render_seconds = render_seconds;
-  summary.message = "wrote " + std::to_string(frames) + " frames to " + out_dir;
+  summary.message = "wrote " + std::to_string(frames) + (options.truth_only ? " frames of truth to " : " frames to ") + out_dir;
   return summary;
 }
 

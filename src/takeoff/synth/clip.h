@@ -37,6 +37,9 @@ struct ClipOptions {
   int blur_samples = 3;  // sub-frames averaged per frame (1 = no motion blur)
   int crf = 20;          // x264 quality
   bool write_masks = true;
+  // Only truth.json and camera.json: no video, no masks (for training sets;
+  // the truth is the same as with the picture, seed for seed).
+  bool truth_only = false;
   // Real motion instead of authored: a BVH file (CMU joint names) and the
   // frames to use. The athlete then has the actor's proportions, `skill`
   // only labels the truth (kUnknown allowed), and athlete_height_m must be unset.
