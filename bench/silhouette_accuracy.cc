@@ -1,20 +1,30 @@
 // Silhouette accuracy over a set of synthetic clips: for every clip folder
 // (clip.mp4 and masks/NNNN.png, as `takeoff synth` writes them) learns the
 // background from the clip, computes the silhouette of every frame and
-// prints the mean per-frame IoU against the true masks, then the mean over
-// clips and the worst clip.
+// prints the mean per-frame IoU against the true masks, the missed and extra
+// pixels (as shares of the true silhouette's area), then the mean over clips
+// and the worst clip.
 //
-// Usage: silhouette_accuracy DEVSET_DIR [DUMP_DIR]   (e.g. out/devset)
-// With DUMP_DIR, writes each clip's learned background and every 10th frame
-// beside its error map (white: hit, red: missed, blue: extra).
+// Usage: silhouette_accuracy DEVSET_DIR [--dump DIR] [--oracle-background] [--only TEXT]
+//   --dump DIR            writes each clip's learned background and every 10th
+//                         frame beside its error map (white: hit, red: missed,
+//                         blue: extra)
+//   --oracle-background   a diagnostic: the background is the per-pixel median
+//                         of the frames where the true mask (grown by 2 px)
+//                         leaves the pixel uncovered, so that the silhouette
+//                         stage is scored apart from background learning
+//   --only TEXT           only the clips whose folder name contains TEXT
 // A frame whose true and computed silhouettes are both empty scores 1.
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
@@ -25,10 +35,24 @@
 
 namespace {
 
+namespace fs = std::filesystem;
+using takeoff::vision::BackgroundLearner;
+using takeoff::vision::BackgroundModel;
+
+struct Flags {
+  std::string devset;
+  std::string dump;
+  std::string only;
+  bool oracle = false;
+};
+
 struct ClipResult {
   std::string name;
   double iou = 0;
   double worst_frame = 1;
+  double missed = 0;  // missed pixels over true pixels, summed over the clip
+  double extra = 0;   // extra pixels over true pixels
+  double background_error = 0;  // mean |learned - oracle| where the athlete ever was, levels
   int frames = 0;
   double fps = 0;
 };
@@ -39,77 +63,160 @@ double Iou(const cv::Mat& a, const cv::Mat& b) {
   return uni == 0 ? 1.0 : static_cast<double>(inter) / uni;
 }
 
-ClipResult RunClip(const std::filesystem::path& dir, const char* dump) {
-  using takeoff::vision::BackgroundLearner;
+cv::Mat ReadMask(const fs::path& dir, int frame) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%04d.png", frame);
+  const cv::Mat truth = cv::imread((dir / "masks" / name).string(), cv::IMREAD_GRAYSCALE);
+  if (truth.empty()) {
+    throw takeoff::InputError("missing true mask " + (dir / "masks" / name).string());
+  }
+  return truth > 0;
+}
+
+// The per-pixel median of the frames in which the grown true mask leaves the
+// pixel free (the learned median where it never does); `ever` gets the
+// pixels some true mask covers.
+cv::Mat OracleBackground(const std::vector<cv::Mat>& frames, const std::vector<cv::Mat>& masks,
+                         const cv::Mat& fallback, cv::Mat* ever) {
+  const int rows = frames.front().rows, cols = frames.front().cols;
+  std::vector<cv::Mat> grown(masks.size());
+  *ever = cv::Mat::zeros(rows, cols, CV_8UC1);
+  for (size_t k = 0; k < masks.size(); ++k) {
+    cv::dilate(masks[k], grown[k], cv::Mat(), cv::Point(-1, -1), 2);
+    *ever |= masks[k];
+  }
+  cv::Mat mean = fallback.clone();
+  std::vector<float> values;
+  for (int y = 0; y < rows; ++y) {
+    for (int x = 0; x < cols; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        values.clear();
+        for (size_t k = 0; k < frames.size(); ++k) {
+          if (grown[k].at<uint8_t>(y, x) == 0) values.push_back(frames[k].at<cv::Vec3b>(y, x)[c]);
+        }
+        if (values.empty()) continue;
+        auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+        std::nth_element(values.begin(), mid, values.end());
+        mean.at<cv::Vec3f>(y, x)[c] = *mid;
+      }
+    }
+  }
+  return mean;
+}
+
+ClipResult RunClip(const fs::path& dir, const Flags& flags) {
   ClipResult result;
   result.name = dir.filename().string();
   const std::string video = (dir / "clip.mp4").string();
   BackgroundLearner learner;
-  cv::Mat frame;
+  std::vector<cv::Mat> frames, masks;
   {
     auto source = takeoff::io::OpenVideo(video);
-    while (source->Read(&frame, nullptr)) learner.Add(frame);
+    cv::Mat frame;
+    while (source->Read(&frame, nullptr)) {
+      learner.Add(frame);
+      frames.push_back(frame.clone());
+      masks.push_back(ReadMask(dir, static_cast<int>(masks.size())));
+    }
   }
+  if (frames.empty()) throw takeoff::InputError("no frames in " + video);
   const auto start = std::chrono::steady_clock::now();
-  const takeoff::vision::BackgroundModel model = learner.Learn();
-  takeoff::vision::EvidenceExtractor extractor(model);
-  if (dump != nullptr) {
+  BackgroundModel model = learner.Learn();
+  const double learn_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  cv::Mat ever;
+  const cv::Mat oracle = OracleBackground(frames, masks, model.mean(), &ever);
+  {
+    cv::Mat diff;
+    cv::absdiff(model.mean(), oracle, diff);
+    const cv::Scalar per_channel = cv::mean(diff, ever);
+    result.background_error = (per_channel[0] + per_channel[1] + per_channel[2]) / 3.0;
+  }
+  if (flags.oracle) model = BackgroundModel(oracle, model.sigma().clone());
+  if (!flags.dump.empty()) {
     cv::Mat bg;
     model.mean().convertTo(bg, CV_8UC3);
-    cv::imwrite(std::string(dump) + "/" + result.name + "_bg.png", bg);
+    cv::imwrite(flags.dump + "/" + result.name + "_bg.png", bg);
   }
+
+  takeoff::vision::EvidenceExtractor extractor(model);
   takeoff::vision::Evidence evidence;
-  auto source = takeoff::io::OpenVideo(video);
-  double sum = 0;
-  char name[32];
-  while (source->Read(&frame, nullptr)) {
-    extractor.Compute(frame, &evidence);
-    std::snprintf(name, sizeof(name), "%04d.png", result.frames);
-    const cv::Mat truth = cv::imread((dir / "masks" / name).string(), cv::IMREAD_GRAYSCALE);
-    if (truth.empty()) throw takeoff::InputError("missing true mask " + (dir / "masks" / name).string());
-    const double iou = Iou(evidence.silhouette > 0, truth > 0);
-    if (dump != nullptr && result.frames % 10 == 0) {
+  double sum = 0, missed = 0, extra = 0, truth_area = 0, seconds = learn_seconds;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const auto frame_start = std::chrono::steady_clock::now();
+    extractor.Compute(frames[k], &evidence);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - frame_start).count();
+    const cv::Mat& truth = masks[k];
+    const cv::Mat found = evidence.silhouette > 0;
+    const double iou = Iou(found, truth);
+    missed += cv::countNonZero(truth & ~found);
+    extra += cv::countNonZero(found & ~truth);
+    truth_area += cv::countNonZero(truth);
+    if (!flags.dump.empty() && k % 10 == 0) {
       // frame | computed (white) over truth (red where missed, blue where extra)
-      cv::Mat overlay(frame.size(), CV_8UC3, cv::Scalar::all(0));
-      overlay.setTo(cv::Scalar(255, 255, 255), (evidence.silhouette > 0) & (truth > 0));
-      overlay.setTo(cv::Scalar(0, 0, 255), (evidence.silhouette == 0) & (truth > 0));
-      overlay.setTo(cv::Scalar(255, 0, 0), (evidence.silhouette > 0) & (truth == 0));
+      cv::Mat overlay(frames[k].size(), CV_8UC3, cv::Scalar::all(0));
+      overlay.setTo(cv::Scalar(255, 255, 255), found & truth);
+      overlay.setTo(cv::Scalar(0, 0, 255), ~found & truth);
+      overlay.setTo(cv::Scalar(255, 0, 0), found & ~truth);
       cv::Mat both;
-      cv::hconcat(frame, overlay, both);
-      cv::imwrite(std::string(dump) + "/" + result.name + "_" + name, both);
+      cv::hconcat(frames[k], overlay, both);
+      char name[32];
+      std::snprintf(name, sizeof(name), "_%04zu.png", k);
+      cv::imwrite(flags.dump + "/" + result.name + name, both);
     }
     sum += iou;
     result.worst_frame = std::min(result.worst_frame, iou);
     ++result.frames;
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  result.iou = result.frames > 0 ? sum / result.frames : 0.0;
+  result.iou = sum / result.frames;
+  result.missed = missed / std::max(truth_area, 1.0);
+  result.extra = extra / std::max(truth_area, 1.0);
   result.fps = result.frames / std::max(seconds, 1e-9);
   return result;
+}
+
+Flags ParseFlags(int argc, char** argv) {
+  Flags flags;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--dump" && i + 1 < argc) {
+      flags.dump = argv[++i];
+    } else if (arg == "--only" && i + 1 < argc) {
+      flags.only = argv[++i];
+    } else if (arg == "--oracle-background") {
+      flags.oracle = true;
+    } else if (flags.devset.empty() && arg.rfind("--", 0) != 0) {
+      flags.devset = arg;
+    } else {
+      throw takeoff::UsageError("unknown or incomplete argument '" + arg + "'");
+    }
+  }
+  if (flags.devset.empty()) throw takeoff::UsageError("no DEVSET_DIR given");
+  return flags;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2 && argc != 3) {
-    std::fprintf(stderr, "usage: silhouette_accuracy DEVSET_DIR [DUMP_DIR]\n");
-    return 2;
-  }
   try {
-    std::vector<std::filesystem::path> clips;
-    for (const auto& entry : std::filesystem::directory_iterator(argv[1])) {
-      if (std::filesystem::exists(entry.path() / "clip.mp4")) clips.push_back(entry.path());
+    const Flags flags = ParseFlags(argc, argv);
+    if (!flags.dump.empty()) fs::create_directories(flags.dump);
+    std::vector<fs::path> clips;
+    for (const auto& entry : fs::directory_iterator(flags.devset)) {
+      if (!fs::exists(entry.path() / "clip.mp4")) continue;
+      if (entry.path().filename().string().find(flags.only) == std::string::npos) continue;
+      clips.push_back(entry.path());
     }
     std::sort(clips.begin(), clips.end());
-    if (clips.empty()) throw takeoff::InputError(std::string("no clips in '") + argv[1] + "'");
-    std::printf("%-28s %7s %11s %7s %8s\n", "clip", "IoU", "worst frame", "frames", "fps");
+    if (clips.empty()) throw takeoff::InputError("no clips in '" + flags.devset + "'");
+    std::printf("%-24s %7s %8s %7s %7s %8s %7s %7s\n", "clip", "IoU", "worst fr", "missed",
+                "extra", "bg err", "frames", "fps");
     double sum = 0, worst = 1;
     std::string worst_name;
     for (const auto& dir : clips) {
-      const ClipResult r = RunClip(dir, argc == 3 ? argv[2] : nullptr);
-      std::printf("%-28s %7.4f %11.4f %7d %8.1f\n", r.name.c_str(), r.iou, r.worst_frame,
-                  r.frames, r.fps);
+      const ClipResult r = RunClip(dir, flags);
+      std::printf("%-24s %7.4f %8.4f %7.4f %7.4f %8.2f %7d %7.1f\n", r.name.c_str(), r.iou,
+                  r.worst_frame, r.missed, r.extra, r.background_error, r.frames, r.fps);
       std::fflush(stdout);
       sum += r.iou;
       if (r.iou < worst) {
@@ -117,10 +224,14 @@ int main(int argc, char** argv) {
         worst_name = r.name;
       }
     }
-    std::printf("mean IoU %.4f over %zu clips; worst clip %s %.4f\n", sum / clips.size(),
-                clips.size(), worst_name.c_str(), worst);
+    std::printf("mean IoU %.4f over %zu clips; worst clip %s %.4f%s\n", sum / clips.size(),
+                clips.size(), worst_name.c_str(), worst,
+                flags.oracle ? " (oracle background)" : "");
   } catch (const takeoff::Error& e) {
     std::fprintf(stderr, "silhouette_accuracy: %s\n", e.what());
+    std::fprintf(stderr,
+                 "usage: silhouette_accuracy DEVSET_DIR [--dump DIR] [--oracle-background] "
+                 "[--only TEXT]\n");
     return static_cast<int>(e.code());
   }
   return 0;

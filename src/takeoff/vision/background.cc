@@ -18,7 +18,7 @@ namespace takeoff::vision {
 namespace {
 
 constexpr float kMaxNoiseRatio = 4.0f;  // cap of a pixel's noise over the scene's median
-constexpr float kQ75ToSigma = 1.1503f;  // 75th percentile of |x| for a standard normal
+constexpr float kHalfWidthToSigma = 0.6745f;  // half the width of a standard normal's shortest half
 
 std::string SizeText(const cv::Size& size) {
   return std::to_string(size.width) + "x" + std::to_string(size.height);
@@ -122,23 +122,25 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
     data[k] = continuous[k].ptr<uint8_t>();
   }
 
-  // 1. Per-pixel median and median absolute deviation.
+  // 1. Per-pixel median, and the noise from the shortest half of the
+  // samples: the narrowest range holding half of them spans +-0.674 std-devs
+  // of a normal distribution, whatever the other half does. An athlete who
+  // covers a pixel in up to half the samples therefore does not inflate its
+  // noise (a percentile of |deviation| from the median would be the
+  // athlete's distance once they cover more than a quarter of the samples).
   cv::Mat median(rows, cols, CV_32FC3), mad_sigma(rows, cols, CV_32FC3);
   float* med = median.ptr<float>();
   float* mad = mad_sigma.ptr<float>();
+  const int half = n / 2 + 1;
   ParallelFor(rows, 16, 0, [&](int, int begin, int end) {
     std::vector<float> values(n);
     for (int i = begin * cols * 3; i < end * cols * 3; ++i) {
       for (int k = 0; k < n; ++k) values[k] = data[k][i];
-      const float m = MedianOf(values.data(), n);
-      for (int k = 0; k < n; ++k) values[k] = std::abs(static_cast<float>(data[k][i]) - m);
-      med[i] = m;
-      // Compressed video is heavy-tailed (skipped blocks repeat exactly, then
-      // a refresh jumps): the 75th percentile of |deviation| is used, over
-      // 1.15, the ratio for a normal distribution.
-      float* q = values.data() + (3 * n) / 4;
-      std::nth_element(values.data(), q, values.data() + n);
-      mad[i] = *q / kQ75ToSigma;
+      std::sort(values.begin(), values.end());
+      med[i] = values[n / 2];
+      float width = std::numeric_limits<float>::max();
+      for (int k = 0; k + half <= n; ++k) width = std::min(width, values[k + half - 1] - values[k]);
+      mad[i] = width / (2.0f * kHalfWidthToSigma);
     }
   });
   // The scene's typical noise per channel: the median of the per-pixel noise.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -13,6 +14,9 @@ namespace {
 
 constexpr int kSmallWidth = 160;  // width of the images the camera shift is estimated on
 constexpr int kRatioStep = 4;     // brightness ratio sampled on every 4th row and column
+constexpr int kRefineRadius = 3;  // window of the outline refinement: (2 r + 1)^2 pixels
+constexpr int kCoreDepth = 2;     // erosions that leave the silhouette's core
+constexpr int kRefinePasses = 2;  // a halo two pixels wide takes two passes
 
 std::string SizeText(const cv::Size& size) {
   return std::to_string(size.width) + "x" + std::to_string(size.height);
@@ -26,6 +30,8 @@ void Ensure(cv::Mat* m, cv::Size size, int type) {
 }  // namespace
 
 void EvidenceOptions::Check() const {
+  CheckOption(min_seed_contrast >= 0.0f, "min_seed_contrast", min_seed_contrast,
+              "min_seed_contrast >= 0");
   CheckOption(weak_sigmas > 0.0f, "weak_sigmas", weak_sigmas, "weak_sigmas > 0");
   CheckOption(strong_sigmas > weak_sigmas, "strong_sigmas", strong_sigmas,
               "strong_sigmas > weak_sigmas");
@@ -110,6 +116,7 @@ void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidenc
   const float strong2 = options_.strong_sigmas * options_.strong_sigmas;
   const float chroma2 = options_.shadow_chroma_sigmas * options_.shadow_chroma_sigmas;
   const float lo = options_.shadow_min_ratio, hi = options_.shadow_max_ratio;
+  const float seed2 = options_.min_seed_contrast * options_.min_seed_contrast;
   for (int y = 0; y < bgr.rows; ++y) {
     const uint8_t* in = bgr.ptr<uint8_t>(y);
     const float* mean = background_.mean().ptr<float>(y);
@@ -117,8 +124,9 @@ void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidenc
     float* prob = evidence->foreground.ptr<float>(y);
     uint8_t* strong = strong_.ptr<uint8_t>(y);
     uint8_t* weak = weak_.ptr<uint8_t>(y);
+    float* contrast = contrast_.ptr<float>(y);
     for (int x = 0; x < bgr.cols; ++x) {
-      float d2 = 0.0f, v[3], m[3], w[3];
+      float d2 = 0.0f, levels2 = 0.0f, v[3], m[3], w[3];
       float sbb = 0.0f, sib = 0.0f, sum_v = 0.0f, sum_m = 0.0f;
       for (int c = 0; c < 3; ++c) {
         v[c] = in[3 * x + c];
@@ -126,11 +134,13 @@ void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidenc
         w[c] = 1.0f / (sigma[3 * x + c] * sigma[3 * x + c]);
         const float d = v[c] - m[c];
         d2 += d * d * w[c];
+        levels2 += d * d;
         sbb += w[c] * m[c] * m[c];
         sib += w[c] * v[c] * m[c];
         sum_v += v[c];
         sum_m += m[c];
       }
+      contrast[x] = d2;
       if (d2 > weak2 && sum_m > 0.0f) {
         // Shadow: darker by a ratio in [lo, hi] with the background's
         // colour, frame = a * background to within the noise (two degrees of
@@ -153,12 +163,69 @@ void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidenc
       const float t = 0.5f * (d2 - weak2);
       prob[x] = t > 30.0f ? 1.0f : (t < -30.0f ? 0.0f : 1.0f / (1.0f + std::exp(-t)));
       weak[x] = d2 > weak2 ? 255 : 0;
-      strong[x] = d2 > strong2 ? 255 : 0;
+      strong[x] = d2 > strong2 && levels2 > seed2 ? 255 : 0;
     }
   }
 }
 
-void EvidenceExtractor::SelectAthlete(Evidence* evidence) {
+void EvidenceExtractor::RefineOutline(const cv::Mat& bgr, const cv::Rect& box, cv::Mat* silhouette) {
+  const int r = kRefineRadius;
+  const cv::Rect all(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect roi = cv::Rect(box.x - r - 1, box.y - r - 1, box.width + 2 * r + 2,
+                                box.height + 2 * r + 2) & all;
+  // Core: the silhouette eroded kCoreDepth times; the band is the rest.
+  cv::erode((*silhouette)(roi), core_(roi), cv::Mat(), cv::Point(-1, -1), kCoreDepth,
+            cv::BORDER_CONSTANT, cv::Scalar(0));
+  const float gain = gain_;
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    uint8_t* out = silhouette->ptr<uint8_t>(y);
+    const uint8_t* core = core_.ptr<uint8_t>(y);
+    const uint8_t* in = bgr.ptr<uint8_t>(y);
+    const float* mean = background_.mean().ptr<float>(y);
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      if (out[x] == 0 || core[x] != 0) continue;
+      const int b = in[3 * x], g = in[3 * x + 1], rr = in[3 * x + 2];
+      float to_background = 0.0f;
+      for (int c = 0; c < 3; ++c) {
+        const float d = static_cast<float>(in[3 * x + c]) - gain * mean[3 * x + c];
+        to_background += d * d;
+      }
+      // The nearest core colour in the window; without core (a thin limb),
+      // the most contrasted silhouette pixel of the window.
+      int to_athlete = std::numeric_limits<int>::max();
+      float best_contrast = -1.0f;
+      int fallback = std::numeric_limits<int>::max();
+      for (int yy = std::max(0, y - r); yy <= std::min(bgr.rows - 1, y + r); ++yy) {
+        const uint8_t* s = silhouette->ptr<uint8_t>(yy);
+        const uint8_t* k = core_.ptr<uint8_t>(yy);
+        const uint8_t* q = bgr.ptr<uint8_t>(yy);
+        const float* contrast = contrast_.ptr<float>(yy);
+        for (int xx = std::max(0, x - r); xx <= std::min(bgr.cols - 1, x + r); ++xx) {
+          if (s[xx] == 0) continue;
+          const int db = q[3 * xx] - b, dg = q[3 * xx + 1] - g, dr = q[3 * xx + 2] - rr;
+          const int d2 = db * db + dg * dg + dr * dr;
+          if (k[xx] != 0) {
+            to_athlete = std::min(to_athlete, d2);
+          } else if (contrast[xx] > best_contrast) {
+            best_contrast = contrast[xx];
+            fallback = d2;
+          }
+        }
+      }
+      if (to_athlete == std::numeric_limits<int>::max()) to_athlete = fallback;
+      // Marked 1 (still "in" for the neighbours' tests), cleared below.
+      if (static_cast<float>(to_athlete) > to_background) out[x] = 1;
+    }
+  }
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    uint8_t* out = silhouette->ptr<uint8_t>(y);
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      if (out[x] == 1) out[x] = 0;
+    }
+  }
+}
+
+void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
   FrameStatus& status = evidence->status;
   const int rows = weak_.rows, cols = weak_.cols;
   const double pixels = static_cast<double>(rows) * cols;
@@ -245,6 +312,44 @@ void EvidenceExtractor::SelectAthlete(Evidence* evidence) {
     }
   }
 
+  if (area > 0 && options_.refine_outline) {
+    const cv::Rect box(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+    for (int pass = 0; pass < kRefinePasses; ++pass) RefineOutline(bgr, box, &silhouette);
+    // Pieces the refinement cut off without a seed of their own were
+    // compression speckle joined to the athlete by its halo.
+    cv::Mat piece_labels = labels_(box);
+    const int pieces = cv::connectedComponents(silhouette(box), piece_labels, 8, CV_32S);
+    keep_.assign(static_cast<size_t>(pieces), 0);
+    for (int y = 0; y < box.height; ++y) {
+      const int* lab = piece_labels.ptr<int>(y);
+      const uint8_t* strong = strong_.ptr<uint8_t>(y + box.y) + box.x;
+      for (int x = 0; x < box.width; ++x) {
+        if (strong[x] != 0) keep_[lab[x]] = 1;
+      }
+    }
+    for (int y = 0; y < box.height; ++y) {
+      const int* lab = piece_labels.ptr<int>(y);
+      uint8_t* out = silhouette.ptr<uint8_t>(y + box.y) + box.x;
+      for (int x = 0; x < box.width; ++x) {
+        if (keep_[lab[x]] == 0) out[x] = 0;
+      }
+    }
+    area = 0;
+    const int bx0 = x0, by0 = y0, bx1 = x1, by1 = y1;
+    x0 = cols, y0 = rows, x1 = -1, y1 = -1;
+    for (int y = by0; y <= by1; ++y) {
+      const uint8_t* out = silhouette.ptr<uint8_t>(y);
+      for (int x = bx0; x <= bx1; ++x) {
+        if (out[x] == 0) continue;
+        ++area;
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+      }
+    }
+  }
+
   // Fill holes: background not connected to the outside, up to a size.
   if (area > 0 && options_.max_hole_fraction > 0.0f) {
     fill_.setTo(0);
@@ -314,6 +419,8 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
   Ensure(&strong_, size, CV_8UC1);
   Ensure(&weak_, size, CV_8UC1);
   Ensure(&inverse_, size, CV_8UC1);
+  Ensure(&core_, size, CV_8UC1);
+  Ensure(&contrast_, size, CV_32FC1);
   Ensure(&fill_, cv::Size(size.width + 2, size.height + 2), CV_8UC1);
   FrameStatus& status = evidence->status;
   status = FrameStatus();
@@ -338,8 +445,9 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
   status.brightness_ratio = ratio;
   status.lighting_change = std::abs(ratio - 1.0f) > options_.max_brightness_change;
 
-  ForegroundScores(bgr, options_.compensate_gain ? ratio : 1.0f, evidence);
-  SelectAthlete(evidence);
+  gain_ = options_.compensate_gain ? ratio : 1.0f;
+  ForegroundScores(bgr, gain_, evidence);
+  SelectAthlete(bgr, evidence);
 
   cv::distanceTransform(evidence->silhouette, evidence->distance_inside, cv::DIST_L2,
                         cv::DIST_MASK_5);

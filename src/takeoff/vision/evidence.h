@@ -66,6 +66,10 @@ struct Evidence {
 struct EvidenceOptions {
   float strong_sigmas = 6.0f;        // colour difference (noise std-devs) that seeds the
                                      // silhouette, > weak_sigmas
+  float min_seed_contrast = 20.0f;   // a seed also differs from the background by this much,
+                                     // Euclidean over B, G, R in 8-bit levels (compression
+                                     // noise around a moving athlete is not in the
+                                     // background's noise), >= 0
   float weak_sigmas = 3.5f;          // difference that extends a seeded region, > 0
   float shadow_min_ratio = 0.4f;     // darkest shadow: frame / background brightness, (0, 1)
   float shadow_max_ratio = 0.95f;    // lightest shadow, in (shadow_min_ratio, 1]
@@ -82,6 +86,8 @@ struct EvidenceOptions {
   float min_changed_fraction = 0.3f; // ... when at least this share of pixels differs, [0, 1]
   float max_brightness_change = 0.15f;  // |ratio - 1| above this flags a lighting change, > 0
   bool compensate_gain = true;       // scale the background by the brightness ratio
+  bool refine_outline = true;        // reclassify the outline's mixed pixels by the nearer colour
+                                     // (athlete nearby or background): coverage >= 1/2
   float update_rate = 0.0f;          // live cameras: blend rate of background pixels, [0, 1)
   void Check() const;                // throws InvalidOptions naming the field
 };
@@ -109,7 +115,8 @@ class EvidenceExtractor {
 
  private:
   void ForegroundScores(const cv::Mat& bgr, float gain, Evidence* evidence);
-  void SelectAthlete(Evidence* evidence);
+  void SelectAthlete(const cv::Mat& bgr, Evidence* evidence);
+  void RefineOutline(const cv::Mat& bgr, const cv::Rect& box, cv::Mat* silhouette);
   void EstimateCamera(const cv::Mat& bgr, Evidence* evidence);
   void Colour(const cv::Mat& bgr, Evidence* evidence);
 
@@ -129,6 +136,9 @@ class EvidenceExtractor {
   cv::Mat inverse_;     // complement of the silhouette
   cv::Mat background_intensity_;  // CV_32FC1, (B + G + R) / 3 / 255 of the background
   cv::Mat holes_;       // CV_8UC1
+  cv::Mat core_;        // CV_8UC1, the silhouette eroded (RefineOutline)
+  cv::Mat contrast_;    // CV_32FC1, squared colour difference from the background, noise units
+  float gain_ = 1.0f;   // this frame's brightness compensation
   cv::Mat grad_x_;
   cv::Mat grad_y_;
   std::vector<float> ratios_;
