@@ -14,3 +14,8 @@ if(TARGET takeoff_pipeline AND TARGET takeoff_eval)
   add_executable(biomech_accuracy biomech_accuracy.cc)
   target_link_libraries(biomech_accuracy PRIVATE takeoff::pipeline takeoff::eval takeoff_warnings)
 endif()
+# Skill recognition over held-apart clips (a plain program: recognize_accuracy out/devset).
+if(TARGET takeoff_pipeline AND TARGET takeoff_recognize)
+  add_executable(recognize_accuracy recognize_accuracy.cc)
+  target_link_libraries(recognize_accuracy PRIVATE takeoff::pipeline takeoff::recognize takeoff_warnings)
+endif()

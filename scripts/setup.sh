@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang
   libeigen3-dev libopencv-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev
-  ffmpeg assimp-testmodels
+  ffmpeg assimp-testmodels chromium
 )
 
 missing=()

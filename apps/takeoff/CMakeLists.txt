@@ -3,6 +3,8 @@ add_executable(takeoff
   biomech_command.cc
   eval_command.cc
   evidence_command.cc
+  history_command.cc
   info_command.cc
+  report_command.cc
   synth_command.cc)
-target_link_libraries(takeoff PRIVATE takeoff::core takeoff::io takeoff::synth takeoff::eval takeoff::vision takeoff::pipeline CLI11::CLI11 takeoff_warnings)
+target_link_libraries(takeoff PRIVATE takeoff::core takeoff::io takeoff::synth takeoff::eval takeoff::vision takeoff::pipeline takeoff::report CLI11::CLI11 takeoff_warnings)

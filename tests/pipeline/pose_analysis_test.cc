@@ -29,7 +29,10 @@ TEST(AnalyzePoses, OneJumpMatchesTheTruthWithinTheIssueFloors) {
   for (const double fps : {30.0, 60.0}) {
     const SyntheticSeries synthetic = OneJump(fps);
     const testing::SyntheticJumpTruth& truth = synthetic.truth.at(0);
-    const PoseAnalysis result = AnalyzePoses(PoseFileOf(synthetic), PoseAnalysisOptions{});
+    // Without the recognizer (tested in tests/recognize/) the input's skill is kept.
+    PoseAnalysisOptions options;
+    options.recognize_skills = false;
+    const PoseAnalysis result = AnalyzePoses(PoseFileOf(synthetic), options);
     ASSERT_TRUE(result.summary.success) << result.summary.message;
     ASSERT_EQ(result.analysis.jumps.size(), 1u) << "fps " << fps;
     const io::JumpRecord& jump = result.analysis.jumps[0];
@@ -71,7 +74,9 @@ TEST(AnalyzePoses, OneJumpMatchesTheTruthWithinTheIssueFloors) {
 TEST(AnalyzePoses, JumpWithoutAnInputJumpIsUnknown) {
   io::AnalysisFile poses = PoseFileOf(OneJump(60.0));
   poses.jumps.clear();
-  const PoseAnalysis result = AnalyzePoses(poses, PoseAnalysisOptions{});
+  PoseAnalysisOptions options;
+  options.recognize_skills = false;  // the fallback when there is no recognizer
+  const PoseAnalysis result = AnalyzePoses(poses, options);
   ASSERT_EQ(result.analysis.jumps.size(), 1u);
   EXPECT_EQ(result.analysis.jumps[0].skill, io::Skill::kUnknown);
   EXPECT_EQ(result.analysis.jumps[0].skill_confidence, 0.0);

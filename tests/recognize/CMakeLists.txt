@@ -1,3 +1,10 @@
 takeoff_add_test(recognize_test
   SOURCES hmm_test.cc gmm_test.cc
   LINK takeoff::recognize)
+# End to end with the shipped model on synthetic truth (synth and pipeline
+# build the fixtures).
+if(TARGET takeoff_synth AND TARGET takeoff_pipeline)
+  takeoff_add_test(recognize_end_to_end_test
+    SOURCES recognize_end_to_end_test.cc
+    LINK takeoff::recognize takeoff::pipeline takeoff::synth)
+endif()

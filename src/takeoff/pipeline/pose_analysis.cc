@@ -10,6 +10,7 @@
 #include "takeoff/core/check.h"
 #include "takeoff/core/error.h"
 #include "takeoff/pipeline/frame_angles.h"
+#include "takeoff/pipeline/recognition.h"
 
 namespace takeoff::pipeline {
 namespace {
@@ -63,14 +64,20 @@ bool Finite(const io::WhatIfRecord& row) {
 
 // The file record of one measured jump, what-if included.
 io::JumpRecord ToJumpRecord(const JumpMetrics& m, const std::vector<io::JumpRecord>& input_jumps,
+                            const recognize::RecognizedJump* recognized,
                             const PoseAnalysisOptions& options) {
   io::JumpRecord j;
   j.takeoff_frame = m.takeoff_frame;
   j.landing_frame = std::max(m.landing_frame, m.takeoff_frame);
   j.start_frame = m.start_frame >= 0 ? std::min(m.start_frame, m.takeoff_frame) : m.takeoff_frame;
   j.end_frame = std::max<int64_t>(m.end_frame, j.landing_frame);
-  if (const io::JumpRecord* known =
-          OverlappingJump(input_jumps, j.takeoff_frame, j.landing_frame)) {
+  if (recognized) {
+    j.skill = io::ParseSkill(recognized->skill).value_or(io::Skill::kUnknown);
+    j.skill_confidence = std::clamp(recognized->confidence, 0.0, 1.0);
+    j.start_frame = std::min<int64_t>(recognized->start_frame, j.takeoff_frame);
+    j.end_frame = std::max<int64_t>(recognized->end_frame, j.landing_frame);
+  } else if (const io::JumpRecord* known =
+                 OverlappingJump(input_jumps, j.takeoff_frame, j.landing_frame)) {
     j.skill = known->skill;
     j.skill_confidence = known->skill_confidence;
   } else {
@@ -120,6 +127,7 @@ io::JumpRecord ToJumpRecord(const JumpMetrics& m, const std::vector<io::JumpReco
 void PoseAnalysisOptions::Check() const {
   jumps.Check();
   what_if.Check();
+  recognizer.Check();
   if (fps) CheckOption(*fps > 0.0 && std::isfinite(*fps), "fps", *fps, "fps > 0");
 }
 
@@ -165,6 +173,18 @@ PoseAnalysis AnalyzePoses(const io::AnalysisFile& poses, const PoseAnalysisOptio
   PoseAnalysis result;
   const BodySeries series = BodySeriesFromAnalysisFile(poses, fps);
   result.jumps = AnalyzeJumps(series, options.jumps);
+  recognize::Recognition recognition;
+  if (options.recognize_skills && result.jumps.success) {
+    recognition = RecognizeSeries(series, result.jumps, options.skill_model, options.recognizer);
+  }
+  const bool recognized = recognition.success &&
+                          recognition.jumps.size() == result.jumps.jumps.size();
+  if (recognized) {
+    // The recognizer's phases on valid frames (lost frames stay "other").
+    for (int k = 0; k < series.size(); ++k) {
+      if (series.samples[k].valid) result.jumps.phases.phases[k] = recognition.phases[k];
+    }
+  }
 
   io::AnalysisFile& out = result.analysis;
   out.format = io::AnalysisFormat::kAnalysis;
@@ -182,8 +202,9 @@ PoseAnalysis AnalyzePoses(const io::AnalysisFile& poses, const PoseAnalysisOptio
       frame.joint_angles_deg = JointAnglesDegOfFrame(*frame.keypoints_3d);
     }
   }
-  for (const JumpMetrics& jump : result.jumps.jumps) {
-    out.jumps.push_back(ToJumpRecord(jump, poses.jumps, options));
+  for (size_t i = 0; i < result.jumps.jumps.size(); ++i) {
+    out.jumps.push_back(ToJumpRecord(result.jumps.jumps[i], poses.jumps,
+                                     recognized ? &recognition.jumps[i] : nullptr, options));
   }
 
   PoseAnalysisSummary& summary = result.summary;
@@ -194,7 +215,12 @@ PoseAnalysis AnalyzePoses(const io::AnalysisFile& poses, const PoseAnalysisOptio
   for (const JumpMetrics& jump : result.jumps.jumps) {
     summary.num_jumps_on_lost_frames += jump.rests_on_lost_frames ? 1 : 0;
   }
+  summary.recognized = recognized;
   summary.message = result.jumps.message;
+  if (options.recognize_skills && !recognized) {
+    summary.message += "; skills not recognised (" +
+                       (recognition.message.empty() ? std::string("no jump analysis") : recognition.message) + ")";
+  }
   summary.elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

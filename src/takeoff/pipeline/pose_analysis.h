@@ -13,10 +13,14 @@
 // "other" (phases.h), and it gets no joint angles. A jump whose flight holds
 // lost frames says so in "rests_on_lost_frames" and "num_lost_flight_frames".
 //
-// The skill is not recognised here (a later stage): a jump keeps the skill
-// and confidence of the input jump that overlaps its flight the most, if
-// any, else "unknown" with confidence 0. The skill decides the what-if goal
-// (GoalForSkill()).
+// The skill of each jump, its confidence, its start and end frames and the
+// phase of every valid frame come from the recognizer (recognize/,
+// docs/recognition.md), constrained to biomech's contact-based take-off and
+// landing frames, so the flight frames are exactly biomech's. Without a
+// recognizer model (or with recognize_skills off) a jump keeps the skill and
+// confidence of the input jump that overlaps its flight the most, if any,
+// else "unknown" with confidence 0, and the phases are biomech's. The skill
+// decides the what-if goal (GoalForSkill()).
 
 #include <optional>
 #include <string>
@@ -25,6 +29,8 @@
 #include "takeoff/biomech/what_if.h"
 #include "takeoff/io/analysis_file.h"
 #include "takeoff/motion/body_sample.h"
+#include "takeoff/recognize/model.h"
+#include "takeoff/recognize/recognizer.h"
 
 namespace takeoff::pipeline {
 
@@ -36,6 +42,10 @@ struct PoseAnalysisOptions {
   // output's video.fps and every frame's time_s follow it. > 0.
   std::optional<double> fps;
   bool tradeoff_rows = true;  // also write the trade-off model's rows ("what_if_tradeoff")
+  bool recognize_skills = true;  // skills and phases from the recognizer
+  // The recognizer's model; null: the one shipped in data/models/. Not owned.
+  const recognize::RecognizerModel* skill_model = nullptr;
+  recognize::RecognizerOptions recognizer;  // decoding options
   void Check() const;         // throws InvalidOptions naming the field
 };
 
@@ -47,6 +57,7 @@ struct PoseAnalysisSummary {
   int num_valid_frames = 0;          // frames the biomechanics used
   int num_jumps = 0;                 // jumps found
   int num_jumps_on_lost_frames = 0;  // of those, jumps whose flight holds lost frames
+  bool recognized = false;           // skills and phases came from the recognizer
   double elapsed_s = 0.0;            // wall time
 };
 

@@ -12,7 +12,7 @@
 // z = 0 of the world frame (docs/formats.md), whatever the camera.
 //
 // Derivatives use a Savitzky-Golay filter whose window is a fixed time
-// (about 0.15 s), so 30 and 60 fps give the same features. A lost frame has
+// (about 0.25 s), so 30 and 60 fps give the same features. A lost frame has
 // no features (valid = false); nothing is differentiated across it.
 
 #include <Eigen/Core>
@@ -53,7 +53,7 @@ extern const std::array<std::string_view, kNumFeatures> kFeatureNames;
 
 // Options of ComputeFeatures().
 struct FeatureOptions {
-  double smoothing_window_s = 0.15;  // Savitzky-Golay window length, seconds; > 0
+  double smoothing_window_s = 0.25;  // Savitzky-Golay window length, seconds; > 0
   void Check() const;                // throws InvalidOptions naming the field
 };
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <random>
 
 #include "takeoff/body/joint_angles.h"
 #include "takeoff/core/check.h"
@@ -40,6 +41,20 @@ void Split(int first, int last, const std::vector<int>& states, int sequence,
   }
 }
 
+// `sequence` with Gaussian noise of `sigma_m` on every keypoint and the COM.
+LabelledSequence Noisy(const LabelledSequence& sequence, double sigma_m, std::mt19937* rng) {
+  LabelledSequence noisy = sequence;
+  std::normal_distribution<double> noise(0.0, sigma_m);
+  auto draw = [&] { return Eigen::Vector3d(noise(*rng), noise(*rng), noise(*rng)); };
+  for (BodySample& s : noisy.series.samples) {
+    if (!s.valid) continue;
+    for (Eigen::Vector3d& p : s.keypoints_in_world) p += draw();
+    s.com_in_world += draw();
+    s.world_from_body.reset();  // from the noisy keypoints, as a tracker's would be
+  }
+  return noisy;
+}
+
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -65,11 +80,25 @@ void TrainingOptions::Check() const {
   CheckOption(novelty_quantile >= 0.0 && novelty_quantile < 1.0, "novelty_quantile",
               novelty_quantile, "0 <= novelty_quantile < 1");
   CheckOption(threshold_margin >= 0.0, "threshold_margin", threshold_margin, "threshold_margin >= 0");
+  for (double sigma : augment_noise_m) {
+    CheckOption(sigma > 0.0 && sigma < 1.0, "augment_noise_m", sigma, "0 < augment_noise_m < 1");
+  }
 }
 
-RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& sequences,
+RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
                                 const TrainingOptions& options, TrainingSummary* summary) {
   options.Check();
+  std::vector<LabelledSequence> augmented;
+  if (!options.augment_noise_m.empty()) {
+    std::mt19937 rng(options.random_seed);
+    augmented.reserve(originals.size() * (1 + options.augment_noise_m.size()));
+    for (const LabelledSequence& s : originals) {
+      augmented.push_back(s);
+      for (double sigma : options.augment_noise_m) augmented.push_back(Noisy(s, sigma, &rng));
+    }
+  }
+  const std::vector<LabelledSequence>& sequences =
+      options.augment_noise_m.empty() ? originals : augmented;
   const int num_sequences = static_cast<int>(sequences.size());
   std::vector<FeatureSeries> features;
   std::vector<Eigen::MatrixXd> rates;
@@ -223,7 +252,9 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& sequences,
     }
   }
 
-  // Emissions and durations.
+  // Emissions and durations. Training data without a run-up train the
+  // approach state on the standing frames.
+  if (data[model.approach].frames.empty()) data[model.approach] = data[model.stand];
   for (size_t i = 0; i < model.states.size(); ++i) {
     ModelState& state = model.states[i];
     std::vector<std::pair<int, int>> usable;
@@ -323,10 +354,11 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& sequences,
     local.jumps_per_class.push_back({c, jumps_of[c]});
     per_class += (per_class.empty() ? "" : ", ") + c + " " + std::to_string(jumps_of[c]);
   }
-  local.sequences = num_sequences;
+  local.sequences = static_cast<int>(originals.size());
   local.frames = total_frames;
   local.jumps = total_jumps;
-  local.message = "trained on " + std::to_string(num_sequences) + " sequences, " +
+  local.message = "trained on " + std::to_string(originals.size()) + " sequences (" +
+                  std::to_string(num_sequences) + " with the noisy copies), " +
                   std::to_string(total_frames) + " frames, " + std::to_string(total_jumps) +
                   " jumps (" + per_class + ")";
   model.training_note = local.message;

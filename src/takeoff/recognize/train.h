@@ -7,6 +7,7 @@
 // sub-model by equal time). Deterministic: the same sequences in the same
 // order give the same model, bit for bit.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,11 @@ struct TrainingOptions {
   double ratio_quantile = 0.005;    // in [0, 1)
   double novelty_quantile = 0.005;  // in [0, 1)
   double threshold_margin = 1.0;    // subtracted from both thresholds, per frame; >= 0
+  // Augmentation for poses that are not exact (a tracker's): each sequence
+  // is also used with Gaussian noise of each of these standard deviations,
+  // metres, added to every keypoint and the COM (seeded: deterministic).
+  std::vector<double> augment_noise_m = {0.01, 0.02, 0.04};
+  uint32_t random_seed = 1;  // of the augmentation noise
   void Check() const;               // throws InvalidOptions naming the field
 };
 

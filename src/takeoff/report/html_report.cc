@@ -177,7 +177,7 @@ td.value { font-variant-numeric: tabular-nums; white-space: nowrap; font-weight:
 td.meaning { color: #555; font-size: 13px; }
 td.conf { white-space: nowrap; font-variant-numeric: tabular-nums; }
 td.conf.good { color: #137333; } td.conf.fair { color: #b06000; } td.conf.poor { color: #c5221f; font-weight: bold; }
-.facts { display: grid; grid-template-columns: repeat(auto-fill, minmax(220px, 1fr)); gap: 6px 18px; font-size: 14px; }
+.facts { display: grid; grid-template-columns: repeat(auto-fill, minmax(300px, 1fr)); gap: 6px 18px; font-size: 14px; }
 .facts b { display: inline-block; min-width: 110px; color: #555; font-weight: normal; }
 .warnings { background: #fff4e5; border-left: 5px solid #f29900; padding: 8px 14px; margin: 8px 0; }
 .warnings li { margin: 3px 0; }
@@ -333,14 +333,22 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
     AddEvents(analysis, unsure, &velocity);
 
     SvgPlot angles;
-    angles.title = "Main joint angles";
+    angles.title = "Main joint angles (flexion, split, trunk inclination)";
     angles.x_label = "time (s)";
     angles.y_label = "angle (deg)";
-    const std::vector<std::pair<const char*, const char*>> names = {
-        {"l_knee_flexion", "#1f77b4"}, {"r_knee_flexion", "#aec7e8"}, {"l_hip_flexion", "#ff7f0e"},
-        {"r_hip_flexion", "#ffbb78"},  {"split_angle", "#2ca02c"},    {"trunk_inclination", "#d62728"}};
-    for (const auto& [name, colour] : names) {
-      SvgSeries s{name, colour, t, std::vector<double>(n, nan), false, false};
+    struct Angle {
+      const char* name;   // joint_angles_deg key
+      const char* label;  // legend
+      const char* colour;
+    };
+    const std::vector<Angle> names = {{"l_knee_flexion", "left knee", "#1f77b4"},
+                                      {"r_knee_flexion", "right knee", "#aec7e8"},
+                                      {"l_hip_flexion", "left hip", "#ff7f0e"},
+                                      {"r_hip_flexion", "right hip", "#ffbb78"},
+                                      {"split_angle", "split", "#2ca02c"},
+                                      {"trunk_inclination", "trunk", "#d62728"}};
+    for (const auto& [name, label, colour] : names) {
+      SvgSeries s{label, colour, t, std::vector<double>(n, nan), false, false};
       for (int64_t k = 0; k < n; ++k) {
         const io::FrameRecord* frame = table.at(k);
         if (frame == nullptr || !UsablePose(*frame)) continue;

@@ -297,7 +297,7 @@ void OverlayRenderer::DrawNumbers(const io::FrameRecord* record, const io::JumpR
                            Format(" %.1f m/s", jump->takeoff_speed_mps),
                        kWhite);
   }
-  const int width = static_cast<int>(std::lround(unit_px_ * 38));
+  const int width = static_cast<int>(std::lround(unit_px_ * 47));
   Shade(view, cv::Rect(0, 0, width, static_cast<int>(margin * 2 + line * lines.size())));
   for (size_t i = 0; i < lines.size(); ++i) {
     Text(view, lines[i].first, cv::Point(margin, margin + static_cast<int>(line * i)), text,

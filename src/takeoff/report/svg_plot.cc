@@ -81,7 +81,13 @@ std::string SvgPlotText(const SvgPlot& plot) {
   yr.hi = std::ceil(yr.hi / ystep) * ystep;
   const double xstep = NiceStep(xr.hi - xr.lo, 8);
 
-  const double left = 58, right = 14, top = 30, bottom = 44;
+  // The legend goes beside the title when both fit, else on a row of its own.
+  double legend_width = 0.0;
+  for (const SvgSeries& s : plot.series) legend_width += 7.0 * static_cast<double>(s.label.size()) + 26;
+  const double title_width = 8.5 * static_cast<double>(plot.title.size()) + 58;
+  const bool legend_row = title_width + legend_width > plot.width - 14;
+  const double left = 58, right = 14, top = legend_row ? 48 : 30, bottom = 44;
+  const double legend_y = legend_row ? 36 : 18;
   const double w = plot.width - left - right, h = plot.height - top - bottom;
   const auto X = [&](double x) { return left + (x - xr.lo) / (xr.hi - xr.lo) * w; };
   const auto Y = [&](double y) { return top + (1.0 - (y - yr.lo) / (yr.hi - yr.lo)) * h; };
@@ -134,7 +140,11 @@ std::string SvgPlotText(const SvgPlot& plot) {
         pen_down = false;
         continue;
       }
-      path += (pen_down ? "L" : "M") + Num(X(s.x[i])) + " " + Num(Y(s.y[i]));
+      // Appended piecewise: `"L" + std::string` trips GCC 12's false -Wrestrict (bug 105329).
+      path += pen_down ? 'L' : 'M';
+      path += Num(X(s.x[i]));
+      path += ' ';
+      path += Num(Y(s.y[i]));
       pen_down = true;
     }
     svg += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + s.colour +
@@ -153,16 +163,16 @@ std::string SvgPlotText(const SvgPlot& plot) {
     svg += "<text x=\"" + Num(X(p.x) + 8) + "\" y=\"" + Num(Y(p.y) - 6) + "\" class=\"marker\" fill=\"" +
            p.colour + "\">" + HtmlEscape(p.label) + "</text>\n";
   }
-  // Legend along the top right.
-  double lx = left + w;
-  for (auto it = plot.series.rbegin(); it != plot.series.rend(); ++it) {
-    const double width = 7.0 * static_cast<double>(it->label.size()) + 26;
-    lx -= width;
-    svg += "<line x1=\"" + Num(lx) + "\" x2=\"" + Num(lx + 16) + "\" y1=\"14\" y2=\"14\" stroke=\"" +
-           it->colour + "\" stroke-width=\"3\"" + (it->dashed ? " stroke-dasharray=\"6 4\"" : "") +
-           "/>\n";
-    svg += "<text x=\"" + Num(lx + 20) + "\" y=\"18\" class=\"legend\">" + HtmlEscape(it->label) +
-           "</text>\n";
+  // Legend: right-aligned beside the title, or from the left on its own row.
+  double lx = legend_row ? left : left + w - legend_width;
+  for (const SvgSeries& s : plot.series) {
+    const double width = 7.0 * static_cast<double>(s.label.size()) + 26;
+    svg += "<line x1=\"" + Num(lx) + "\" x2=\"" + Num(lx + 16) + "\" y1=\"" + Num(legend_y - 4) +
+           "\" y2=\"" + Num(legend_y - 4) + "\" stroke=\"" + s.colour + "\" stroke-width=\"3\"" +
+           (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
+    svg += "<text x=\"" + Num(lx + 20) + "\" y=\"" + Num(legend_y) + "\" class=\"legend\">" +
+           HtmlEscape(s.label) + "</text>\n";
+    lx += width;
   }
   svg += "</svg>\n";
   return svg;

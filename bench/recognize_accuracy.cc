@@ -1,0 +1,241 @@
+// Skill recognition accuracy over held-apart clips (never used for training):
+// skill accuracy, the confusion matrix, the skill error rate (substitutions,
+// deletions and insertions over the truth jumps, as a word error rate), and
+// the phase boundary errors in frames, for authored and motion-capture clips
+// separately.
+//
+// Usage: recognize_accuracy [--model MODEL] [--analysis-dir DIR] [--noise-m SIGMA]
+//                           [--no-unknown-test] CLIPS
+//   CLIPS           folder of clips, each CLIPS/<name>/truth.json (e.g. out/devset)
+//   --model         a model file (default: the shipped data/models/recognizer.json)
+//   --analysis-dir  poses to recognise from: DIR/<name>/analysis.json or DIR/<name>.json
+//                   (e.g. a tracker's output); default: the truth poses themselves
+//   --noise-m       adds Gaussian noise of SIGMA metres to every keypoint and COM of
+//                   every frame (fixed seed), a stand-in for tracking error
+// Every jump's skill is recognised from the poses alone (the truth's skills
+// are never read by the pipeline: they are removed from the input).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "takeoff/core/error.h"
+#include "takeoff/io/analysis_file.h"
+#include "takeoff/io/names.h"
+#include "takeoff/pipeline/pose_analysis.h"
+#include "takeoff/recognize/model.h"
+
+namespace {
+
+using namespace takeoff;
+
+struct Boundary {
+  std::string name;
+  std::vector<double> errors;
+};
+
+struct Group {
+  int truth_jumps = 0, correct = 0, substitutions = 0, deletions = 0, insertions = 0;
+  std::map<std::string, std::map<std::string, int>> confusion;  // truth -> predicted -> count
+  std::vector<Boundary> boundaries = {{"start", {}}, {"push start", {}}, {"takeoff", {}},
+                                      {"landing", {}}, {"end", {}}};
+  int phase_frames = 0, phase_agree = 0;
+};
+
+// First frame of `phase` in [from, to], or -1.
+int64_t FirstOf(const io::AnalysisFile& f, io::Phase phase, int64_t from, int64_t to) {
+  for (const io::FrameRecord& r : f.frames) {
+    if (r.frame >= from && r.frame <= to && r.phase == phase) return r.frame;
+  }
+  return -1;
+}
+
+void PrintGroup(const std::string& title, const Group& g) {
+  std::printf("\n== %s: %d truth jumps ==\n", title.c_str(), g.truth_jumps);
+  if (g.truth_jumps == 0) return;
+  std::printf("skill accuracy          %.1f %% (%d / %d)\n", 100.0 * g.correct / g.truth_jumps,
+              g.correct, g.truth_jumps);
+  std::printf("skill error rate        %.1f %% (S %d + D %d + I %d) / N %d\n",
+              100.0 * (g.substitutions + g.deletions + g.insertions) / g.truth_jumps,
+              g.substitutions, g.deletions, g.insertions, g.truth_jumps);
+  std::printf("phase agreement         %.1f %% of frames\n",
+              g.phase_frames ? 100.0 * g.phase_agree / g.phase_frames : 0.0);
+  for (const Boundary& b : g.boundaries) {
+    if (b.errors.empty()) continue;
+    double sum = 0, max = 0;
+    for (double e : b.errors) {
+      sum += std::abs(e);
+      max = std::max(max, std::abs(e));
+    }
+    std::printf("boundary %-12s   mean |error| %.2f frames, max %.0f (%zu jumps)\n", b.name.c_str(),
+                sum / b.errors.size(), max, b.errors.size());
+  }
+  std::printf("confusion (rows truth, columns recognised):\n%-20s", "");
+  std::vector<std::string> cols;
+  for (std::string_view s : io::kSkillNames) cols.emplace_back(s);
+  cols.push_back("(missed)");
+  for (const std::string& c : cols) std::printf(" %5.5s", c.c_str());
+  std::printf("\n");
+  for (const auto& [truth, row] : g.confusion) {
+    std::printf("%-20s", truth.c_str());
+    for (const std::string& c : cols) {
+      const auto it = row.find(c);
+      std::printf(" %5d", it == row.end() ? 0 : it->second);
+    }
+    std::printf("\n");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string model_path, analysis_dir, clips;
+  bool unknown_test = true;
+  double noise_m = 0.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--model" && i + 1 < argc) {
+      model_path = argv[++i];
+    } else if (a == "--analysis-dir" && i + 1 < argc) {
+      analysis_dir = argv[++i];
+    } else if (a == "--noise-m" && i + 1 < argc) {
+      noise_m = std::stod(argv[++i]);
+    } else if (a == "--no-unknown-test") {
+      unknown_test = false;
+    } else if (clips.empty() && a[0] != '-') {
+      clips = a;
+    } else {
+      std::fprintf(stderr, "usage: recognize_accuracy [--model M] [--analysis-dir D] [--noise-m S] [--no-unknown-test] CLIPS\n");
+      return 2;
+    }
+  }
+  if (clips.empty()) {
+    std::fprintf(stderr, "usage: recognize_accuracy [--model M] [--analysis-dir D] [--noise-m S] [--no-unknown-test] CLIPS\n");
+    return 2;
+  }
+  try {
+    recognize::RecognizerModel loaded;
+    pipeline::PoseAnalysisOptions options;
+    options.recognizer.unknown_test = unknown_test;
+    if (!model_path.empty()) {
+      std::FILE* f = std::fopen(model_path.c_str(), "rb");
+      if (!f) throw InputError("cannot open model '" + model_path + "'");
+      std::string text;
+      char buf[65536];
+      size_t n;
+      while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+      std::fclose(f);
+      loaded = recognize::ModelFromJson(text, model_path);
+      options.skill_model = &loaded;
+    } else if (!recognize::ShippedModel()) {
+      throw InputError("no shipped model; give --model");
+    }
+
+    std::vector<std::filesystem::path> dirs;
+    for (const auto& e : std::filesystem::directory_iterator(clips)) {
+      if (std::filesystem::exists(e.path() / "truth.json")) dirs.push_back(e.path());
+    }
+    std::sort(dirs.begin(), dirs.end());
+    std::map<std::string, Group> groups;
+    std::printf("%-28s %-20s %-20s %5s %s\n", "clip", "truth", "recognised", "conf", "boundary errors (start push end)");
+    for (const std::filesystem::path& dir : dirs) {
+      const std::string name = dir.filename().string();
+      const io::AnalysisFile truth = io::ReadAnalysisFile((dir / "truth.json").string());
+      io::AnalysisFile poses = truth;
+      if (!analysis_dir.empty()) {
+        std::filesystem::path p = std::filesystem::path(analysis_dir) / name / "analysis.json";
+        if (!std::filesystem::exists(p)) p = std::filesystem::path(analysis_dir) / (name + ".json");
+        if (!std::filesystem::exists(p)) {
+          std::printf("%-28s (no analysis, skipped)\n", name.c_str());
+          continue;
+        }
+        poses = io::ReadAnalysisFile(p.string());
+      }
+      if (noise_m > 0.0) {
+        uint32_t seed = 2166136261u;  // FNV-1a of the clip name: the same noise on every machine
+        for (char c : name) seed = (seed ^ static_cast<unsigned char>(c)) * 16777619u;
+        std::mt19937 rng(seed);
+        std::normal_distribution<double> noise(0.0, noise_m);
+        for (io::FrameRecord& f : poses.frames) {
+          if (f.keypoints_3d) {
+            for (Eigen::Vector3d& p : *f.keypoints_3d) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+          }
+          if (f.com) *f.com += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+          f.joint_angles_deg.clear();
+        }
+      }
+      poses.jumps.clear();  // the recognizer must not see the answer
+      for (io::FrameRecord& f : poses.frames) f.phase = io::Phase::kOther;
+      const pipeline::PoseAnalysis result = pipeline::AnalyzePoses(poses, options);
+      const io::AnalysisFile& out = result.analysis;
+      Group& g = groups[name.find("mocap") != std::string::npos ? "motion capture" : "authored"];
+      std::vector<bool> used(out.jumps.size(), false);
+      for (const io::JumpRecord& tj : truth.jumps) {
+        ++g.truth_jumps;
+        int best = -1;
+        int64_t best_overlap = 0;
+        for (size_t k = 0; k < out.jumps.size(); ++k) {
+          const int64_t overlap = std::min(tj.landing_frame, out.jumps[k].landing_frame) -
+                                  std::max(tj.takeoff_frame, out.jumps[k].takeoff_frame) + 1;
+          if (!used[k] && overlap > best_overlap) {
+            best_overlap = overlap;
+            best = static_cast<int>(k);
+          }
+        }
+        const std::string ts(io::SkillName(tj.skill));
+        if (best < 0) {
+          ++g.deletions;
+          ++g.confusion[ts]["(missed)"];
+          std::printf("%-28s %-20s %-20s\n", name.c_str(), ts.c_str(), "(missed)");
+          continue;
+        }
+        used[best] = true;
+        const io::JumpRecord& rj = out.jumps[best];
+        const std::string rs(io::SkillName(rj.skill));
+        ++g.confusion[ts][rs];
+        if (rs == ts) {
+          ++g.correct;
+        } else {
+          ++g.substitutions;
+        }
+        const int64_t t_push = FirstOf(truth, io::Phase::kTakeoff, tj.start_frame, tj.takeoff_frame);
+        const int64_t r_push = FirstOf(out, io::Phase::kTakeoff, rj.start_frame, rj.takeoff_frame);
+        const double e_start = static_cast<double>(rj.start_frame - tj.start_frame);
+        const double e_end = static_cast<double>(rj.end_frame - tj.end_frame);
+        g.boundaries[0].errors.push_back(e_start);
+        if (t_push >= 0 && r_push >= 0) g.boundaries[1].errors.push_back(static_cast<double>(r_push - t_push));
+        g.boundaries[2].errors.push_back(static_cast<double>(rj.takeoff_frame - tj.takeoff_frame));
+        g.boundaries[3].errors.push_back(static_cast<double>(rj.landing_frame - tj.landing_frame));
+        g.boundaries[4].errors.push_back(e_end);
+        std::printf("%-28s %-20s %-20s %5.2f %+4.0f %+4.0f %+4.0f\n", name.c_str(), ts.c_str(), rs.c_str(),
+                    rj.skill_confidence, e_start, t_push >= 0 && r_push >= 0 ? double(r_push - t_push) : NAN, e_end);
+      }
+      for (size_t k = 0; k < out.jumps.size(); ++k) {
+        if (!used[k]) {
+          ++g.insertions;
+          std::printf("%-28s %-20s %-20s %5.2f (inserted)\n", name.c_str(), "-",
+                      std::string(io::SkillName(out.jumps[k].skill)).c_str(), out.jumps[k].skill_confidence);
+        }
+      }
+      // Per-frame phase agreement over the frames both files have.
+      std::map<int64_t, io::Phase> truth_phase;
+      for (const io::FrameRecord& f : truth.frames) truth_phase[f.frame] = f.phase;
+      for (const io::FrameRecord& f : out.frames) {
+        const auto it = truth_phase.find(f.frame);
+        if (it == truth_phase.end()) continue;
+        ++g.phase_frames;
+        g.phase_agree += it->second == f.phase ? 1 : 0;
+      }
+    }
+    for (const auto& [title, g] : groups) PrintGroup(title, g);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "recognize_accuracy: %s\n", e.what());
+    return static_cast<int>(e.code());
+  }
+  return 0;
+}
