@@ -6,5 +6,6 @@ add_executable(takeoff
   history_command.cc
   info_command.cc
   report_command.cc
-  synth_command.cc)
-target_link_libraries(takeoff PRIVATE takeoff::core takeoff::io takeoff::synth takeoff::eval takeoff::vision takeoff::pipeline takeoff::report CLI11::CLI11 takeoff_warnings)
+  synth_command.cc
+  train_command.cc)
+target_link_libraries(takeoff PRIVATE takeoff::core takeoff::io takeoff::synth takeoff::eval takeoff::vision takeoff::pipeline takeoff::report takeoff::recognize CLI11::CLI11 takeoff_warnings)

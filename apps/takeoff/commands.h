@@ -32,5 +32,6 @@ Subcommand AddBiomechCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddEvidenceCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddReportCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddHistoryCommand(CLI::App& parent, const GlobalFlags& global);
+Subcommand AddTrainCommand(CLI::App& parent, const GlobalFlags& global);
 
 }  // namespace takeoff::app

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   commands.push_back(takeoff::app::AddEvidenceCommand(app, global));
   commands.push_back(takeoff::app::AddReportCommand(app, global));
   commands.push_back(takeoff::app::AddHistoryCommand(app, global));
+  commands.push_back(takeoff::app::AddTrainCommand(app, global));
 
   try {
     app.parse(argc, argv);
