@@ -1,5 +1,6 @@
 add_executable(takeoff
   main.cc
+  analyze_command.cc
   biomech_command.cc
   eval_command.cc
   evidence_command.cc

@@ -30,5 +30,6 @@ Subcommand AddSynthCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddEvalCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddBiomechCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddEvidenceCommand(CLI::App& parent, const GlobalFlags& global);
+Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global);
 
 }  // namespace takeoff::app

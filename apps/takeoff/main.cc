@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   commands.push_back(takeoff::app::AddEvalCommand(app, global));
   commands.push_back(takeoff::app::AddBiomechCommand(app, global));
   commands.push_back(takeoff::app::AddEvidenceCommand(app, global));
+  commands.push_back(takeoff::app::AddAnalyzeCommand(app, global));
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,89 @@
+// `takeoff analyze`: video in, analysis.json out (docs/tracking.md). Maps the
+// flags to pipeline::VideoAnalysisOptions, runs pipeline::AnalyzeVideo and
+// writes DIR/analysis.json atomically.
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "takeoff/core/error.h"
+#include "takeoff/io/analysis_file.h"
+#include "takeoff/io/camera_file.h"
+#include "takeoff/io/names.h"
+#include "takeoff/pipeline/video_analysis.h"
+
+namespace takeoff::app {
+namespace {
+
+struct AnalyzeFlags {
+  std::string video;
+  std::string out;
+  std::string camera;
+  std::string background;
+  double athlete_height = 0;  // 0: not given
+  double athlete_mass = 0;    // 0: not given
+  std::string sex = "female";
+  int threads = 0;
+  int particles = 0;  // 0: default
+  int layers = -1;    // -1: default
+  uint64_t seed = 1;
+};
+
+int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
+  pipeline::VideoAnalysisOptions options;
+  const auto sex = io::ParseSex(flags.sex);
+  if (!sex) throw UsageError("--sex: expected female or male, got '" + flags.sex + "'");
+  options.sex = *sex == io::Sex::kMale ? Sex::kMale : Sex::kFemale;
+  if (flags.athlete_height != 0) options.stature_m = flags.athlete_height;
+  if (flags.athlete_mass != 0) options.mass_kg = flags.athlete_mass;
+  if (!flags.camera.empty()) options.camera = io::ReadCameraFile(flags.camera);
+  options.background_path = flags.background;
+  options.tracker.filter.num_threads = flags.threads;
+  options.tracker.filter.seed = flags.seed;
+  if (flags.particles != 0) options.tracker.filter.num_particles = flags.particles;
+  if (flags.layers >= 0) options.tracker.filter.num_layers = flags.layers;
+  options.progress = !global.quiet;
+  options.Check();
+
+  std::error_code error;
+  std::filesystem::create_directories(flags.out, error);
+  if (error) {
+    throw Error(ExitCode::kFailure, "cannot create folder '" + flags.out + "': " + error.message());
+  }
+  const pipeline::VideoAnalysis result = pipeline::AnalyzeVideo(flags.video, options);
+  const std::string path = (std::filesystem::path(flags.out) / "analysis.json").string();
+  io::WriteAnalysisFile(path, result.analysis);
+  if (!global.quiet) {
+    std::fprintf(stderr, "takeoff analyze: %s; wrote %s\n", result.summary.message.c_str(), path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global) {
+  auto flags = std::make_shared<AnalyzeFlags>();
+  CLI::App* app = parent.add_subcommand(
+      "analyze", "Track the athlete in a video and write DIR/analysis.json (3D pose per frame, jumps)");
+  app->add_option("video", flags->video, "Video file, image sequence or camera")->required();
+  app->add_option("--out", flags->out, "Output folder")->required();
+  app->add_option("--camera", flags->camera, "camera.json (intrinsics; pose optional)");
+  app->add_option("--background", flags->background, "Image of the empty scene (default: learned)");
+  app->add_option("--athlete-height", flags->athlete_height, "Standing height, metres (default: measured)")
+      ->check(CLI::Range(0.5, 2.5));
+  app->add_option("--athlete-mass", flags->athlete_mass, "Body mass, kg (default: from height and sex)")
+      ->check(CLI::Range(10.0, 250.0));
+  app->add_option("--sex", flags->sex, "female or male (anthropometric tables; default female)");
+  app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(0, 256));
+  app->add_option("--particles", flags->particles, "Particles per hypothesis (default 120)")
+      ->check(CLI::Range(8, 100000));
+  app->add_option("--layers", flags->layers, "Annealed refinement layers (default 1)")
+      ->check(CLI::Range(0, 10));
+  app->add_option("--seed", flags->seed, "Random seed of the particle filter");
+  return {app, [flags, &global] { return RunAnalyze(*flags, global); }};
+}
+
+}  // namespace takeoff::app

@@ -1,0 +1,231 @@
+#include "takeoff/pipeline/video_analysis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "takeoff/body/mass_model.h"
+#include "takeoff/core/error.h"
+#include "takeoff/core/progress.h"
+#include "takeoff/io/video_source.h"
+#include "takeoff/track/camera_setup.h"
+#include "takeoff/track/frame_record.h"
+#include "takeoff/track/initialise.h"
+
+namespace takeoff::pipeline {
+
+void VideoAnalysisOptions::Check() const {
+  if (stature_m) CheckOption(*stature_m >= 0.5 && *stature_m <= 2.5, "athlete-height", *stature_m, "must be in [0.5, 2.5] m");
+  if (mass_kg) CheckOption(*mass_kg >= 10 && *mass_kg <= 250, "athlete-mass", *mass_kg, "must be in [10, 250] kg");
+  background.Check();
+  evidence.Check();
+  tracker.Check();
+  biomech.Check();
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+vision::BackgroundModel Background(const std::string& video, const VideoAnalysisOptions& options,
+                                   const io::VideoProperties& properties) {
+  const cv::Size size(properties.width, properties.height);
+  if (!options.background_path.empty()) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(options.background_path, error)) {
+      throw InputError("cannot read background image '" + options.background_path + "': no such file");
+    }
+    const cv::Mat image = cv::imread(options.background_path, cv::IMREAD_COLOR);
+    if (image.empty()) {
+      throw InputError("cannot read background image '" + options.background_path +
+                       "': not an image OpenCV decodes");
+    }
+    if (image.size() != size) {
+      throw InputError("background image '" + options.background_path + "' is not the video's size");
+    }
+    return vision::BackgroundModel::FromImage(image);
+  }
+  std::unique_ptr<io::VideoSource> source = io::OpenVideo(video);
+  vision::BackgroundLearner learner(options.background);
+  ProgressBar bar("background", properties.frame_count, options.progress);
+  cv::Mat frame;
+  while (source->Read(&frame, nullptr)) {
+    learner.Add(frame);
+    bar.Update(source->frames_read());
+  }
+  bar.Finish();
+  return learner.Learn();
+}
+
+// The athlete and the camera, once a whole upright silhouette is seen.
+struct Setup {
+  Athlete athlete;
+  Camera camera;
+  io::CameraFile camera_file;
+  bool camera_estimated = false;
+  bool stature_measured = false;
+};
+
+std::optional<Setup> SetupFrom(const vision::Evidence& evidence, const VideoAnalysisOptions& options,
+                               const io::VideoProperties& properties) {
+  const vision::FrameStatus& status = evidence.status;
+  if (status.no_person || status.cut_by_border || status.athlete_box.height < options.tracker.min_height_px) {
+    return std::nullopt;
+  }
+  Setup setup;
+  setup.athlete = Athlete::Default(options.sex);
+  if (options.mass_kg) setup.athlete.mass = *options.mass_kg;
+  const CameraIntrinsics intrinsics = options.camera ? track::IntrinsicsOf(*options.camera)
+                                                     : track::DefaultIntrinsics(properties.width, properties.height);
+  if (options.camera && options.camera->pose) {
+    setup.camera = Camera(intrinsics, track::PoseOf(*options.camera));
+    if (options.stature_m) {
+      setup.athlete.stature = *options.stature_m;
+    } else if (const auto measured = track::StatureFromBox(setup.camera, status.athlete_box)) {
+      // The silhouette reaches a little past the vertex and the soles; clamp to adults and children.
+      setup.athlete.stature = std::clamp(*measured, 1.0, 2.2);
+      setup.stature_measured = true;
+    }
+  } else {
+    if (options.stature_m) setup.athlete.stature = *options.stature_m;
+    const auto pose = track::CameraPoseFromBox(intrinsics, status.athlete_box, setup.athlete.stature);
+    if (!pose) return std::nullopt;
+    setup.camera = Camera(intrinsics, *pose);
+    setup.camera_estimated = true;
+  }
+  if (!options.mass_kg) {
+    // Default mass scaled with the stature squared (a constant body-mass index).
+    const Athlete reference = Athlete::Default(options.sex);
+    setup.athlete.mass = reference.mass * std::pow(setup.athlete.stature / reference.stature, 2);
+  }
+  setup.camera_file = track::CameraFileOf(setup.camera.intrinsics(),
+                                          CameraPoseFromWorldFromCamera(setup.camera.world_from_camera()));
+  return setup;
+}
+
+}  // namespace
+
+VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions& options) {
+  options.Check();
+  const auto start = Clock::now();
+  std::unique_ptr<io::VideoSource> source = io::OpenVideo(video);
+  const io::VideoProperties properties = source->properties();
+  if (options.camera && (options.camera->image_width != properties.width ||
+                         options.camera->image_height != properties.height)) {
+    throw InputError("camera.json is for " + std::to_string(options.camera->image_width) + "x" +
+                     std::to_string(options.camera->image_height) + " images but the video is " +
+                     std::to_string(properties.width) + "x" + std::to_string(properties.height));
+  }
+  const vision::BackgroundModel background = Background(video, options, properties);
+
+  const auto tracking_start = Clock::now();
+  vision::EvidenceExtractor extractor(background, options.evidence);
+  vision::Evidence evidence;
+  std::optional<Setup> setup;
+  std::unique_ptr<Skeleton> skeleton;
+  std::unique_ptr<MassModel> masses;
+  std::unique_ptr<track::PoseScorer> scorer;
+  std::unique_ptr<track::Tracker> tracker;
+  std::vector<track::TrackedFrame> finished;
+  std::vector<io::FrameRecord> records;
+  const double fps = properties.fps;
+
+  auto record = [&](const track::TrackedFrame& t) {
+    io::FrameRecord r;
+    r.frame = t.frame;
+    r.time_s = t.frame / fps;
+    r.status = t.status;
+    r.confidence = t.confidence;
+    if (t.pose) track::FillPoseFields(*skeleton, *masses, setup->camera, *t.pose, &r);
+    records.push_back(std::move(r));
+  };
+
+  ProgressBar bar("tracking", properties.frame_count, options.progress);
+  cv::Mat frame;
+  io::FrameStamp stamp;
+  while (source->Read(&frame, &stamp)) {
+    extractor.Compute(frame, &evidence);
+    if (!tracker) setup = SetupFrom(evidence, options, properties);
+    if (setup && !tracker) {
+      skeleton = std::make_unique<Skeleton>(DefaultDimensions(setup->athlete));
+      masses = std::make_unique<MassModel>(setup->athlete, *skeleton);
+      const track::BodySolids solids = track::MakeBodySolids(*skeleton, DefaultSegmentShapes(*skeleton));
+      scorer = std::make_unique<track::PoseScorer>(*skeleton, solids, setup->camera, options.tracker.scoring);
+      tracker = std::make_unique<track::Tracker>(*scorer, fps, options.tracker);
+    }
+    if (tracker) {
+      finished.clear();
+      tracker->Push(stamp.index, evidence, &finished);
+      for (const track::TrackedFrame& t : finished) record(t);
+    } else {
+      track::TrackedFrame t;
+      t.frame = stamp.index;
+      t.status = evidence.status.no_person ? io::FrameStatus::kLost : io::FrameStatus::kInitialising;
+      record(t);
+    }
+    bar.Update(stamp.index + 1);
+  }
+  if (tracker) {
+    finished.clear();
+    tracker->Finish(&finished);
+    for (const track::TrackedFrame& t : finished) record(t);
+  }
+  bar.Finish();
+  const double tracking_s = Seconds(tracking_start);
+  if (source->status() == io::StreamStatus::kFailed) {
+    throw InputError(video + ": the video stopped delivering frames after frame " +
+                     std::to_string(records.size()));
+  }
+
+  VideoAnalysis result;
+  VideoAnalysisSummary& summary = result.summary;
+  summary.frames = static_cast<int64_t>(records.size());
+  for (const io::FrameRecord& r : records) {
+    summary.tracked_frames += r.status == io::FrameStatus::kTracked;
+    summary.lost_frames += r.status == io::FrameStatus::kLost;
+  }
+  if (!setup || summary.tracked_frames == 0) {
+    throw InputError(video + ": no athlete found in " + std::to_string(summary.frames) +
+                     " frames (no whole, upright person the tracker could fit)");
+  }
+  io::AnalysisFile poses;
+  poses.video.path = std::filesystem::path(video).filename().string();
+  poses.video.fps = fps;
+  poses.video.width = properties.width;
+  poses.video.height = properties.height;
+  poses.video.frames = summary.frames;
+  poses.camera = setup->camera_file;
+  poses.athlete.height_m = setup->athlete.stature;
+  poses.athlete.mass_kg = setup->athlete.mass;
+  poses.athlete.sex = setup->athlete.sex == Sex::kMale ? io::Sex::kMale : io::Sex::kFemale;
+  poses.frames = std::move(records);
+  PoseAnalysis analysis = AnalyzePoses(poses, options.biomech);
+  result.analysis = std::move(analysis.analysis);
+  // AnalyzePoses keeps every frame's status and confidence; the format is the analysis's.
+  result.analysis.format = io::AnalysisFormat::kAnalysis;
+  summary.num_jumps = static_cast<int>(result.analysis.jumps.size());
+  summary.camera_estimated = setup->camera_estimated;
+  summary.stature_measured = setup->stature_measured;
+  summary.tracking_s = tracking_s;
+  summary.elapsed_s = Seconds(start);
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "%lld frames, %lld tracked, %lld lost, %d jump(s); tracking %.1f frames/s%s%s",
+                static_cast<long long>(summary.frames), static_cast<long long>(summary.tracked_frames),
+                static_cast<long long>(summary.lost_frames), summary.num_jumps,
+                summary.frames / std::max(tracking_s, 1e-9),
+                summary.camera_estimated ? "; camera pose estimated" : "",
+                summary.stature_measured ? "; stature measured" : "");
+  summary.message = line;
+  return result;
+}
+
+}  // namespace takeoff::pipeline

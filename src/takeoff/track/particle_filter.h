@@ -1,0 +1,112 @@
+#pragma once
+
+// The paper's particle filter, one hypothesis of the athlete's motion:
+// Condensation sampling (cumulative weights; particle i is the smallest with
+// c(i) >= r) with a constant-velocity process model (plus gravity on the
+// root while the body is off the floor), annealed layers whose sharpness is
+// chosen so that a fixed share of the particles survives (Deutscher et al.),
+// partitioned sampling (root and trunk, then legs, then arms, then head), the
+// hard joint limits, and a local minimisation (local_fit.h) of the best
+// particle in every frame. Forward smoothing: every particle remembers its
+// parent, so the estimate of frame t is the weighted mean, at t, of the
+// trajectories that survive to t + lag; only lag + 1 particle sets are kept.
+//
+// Deterministic: the random numbers of particle i in round k of frame t come
+// from (seed, t, k, i) alone, so 1 thread and 2 give the same result.
+
+#include <cstdint>
+#include <vector>
+
+#include "takeoff/track/local_fit.h"
+#include "takeoff/track/pose_scorer.h"
+
+namespace takeoff::track {
+
+// Sampling and smoothing settings.
+struct ParticleFilterOptions {
+  int num_particles = 120;   // >= 8
+  int num_layers = 1;        // annealed refinement layers after the prediction, >= 0
+  double survival = 0.5;     // share of particles a layer keeps (effective sample size), (0, 1)
+  int lag = 5;               // smoothing lag, frames, >= 0
+  int history = 0;           // particle sets kept for Smoothed(), >= lag + 1 (0: lag + 1)
+  uint64_t seed = 1;
+  int num_threads = 0;       // <= 0: all cores
+  // Process noise per frame at 30 fps (scaled by sqrt(30 / fps) otherwise).
+  double position_noise_m = 0.03;
+  double rotation_noise_rad = 0.08;
+  double trunk_noise_rad = 0.05;
+  double limb_noise_rad = 0.12;
+  double velocity_damping = 0.9;  // share of the last step carried into the next, [0, 1]
+  double prior_sigmas = 2.5;      // motion prior width in process-noise units, > 0
+  LocalFitOptions fit;
+  void Check() const;  // throws InvalidOptions naming the field
+};
+
+// The estimate for one frame.
+struct FilterEstimate {
+  Pose pose;            // weighted mean of the surviving trajectories at that frame
+  FitQuality quality;   // of the best particle when the frame was filtered
+};
+
+// One hypothesis tracked through the frames. Not copyable (large buffers).
+class ParticleFilter {
+ public:
+  ParticleFilter(const PoseScorer& scorer, const ParticleFilterOptions& options, double fps);
+  ParticleFilter(const ParticleFilter&) = delete;
+  ParticleFilter& operator=(const ParticleFilter&) = delete;
+
+  // Starts from `pose` (at rest), particles spread by the process noise.
+  void Reset(const Pose& pose);
+  // Filters frame `frame` (strictly increasing between Resets).
+  void Step(int64_t frame, const FrameTarget& target);
+
+  // Frames filtered since Reset.
+  int64_t num_steps() const { return steps_; }
+  // The best particle of the last step and how it fits.
+  const Pose& best_pose() const { return best_pose_; }
+  const FitQuality& best_quality() const { return best_quality_; }
+  // The smoothed estimate of the frame filtered `frames_back` steps ago
+  // (0 = the last; at most min(history - 1, num_steps() - 1)).
+  FilterEstimate Smoothed(int frames_back) const;
+  // Sum of the best costs since Reset (to compare hypotheses).
+  double total_cost() const { return total_cost_; }
+
+ private:
+  struct Particle {
+    Pose pose;
+    PoseVector velocity = PoseVector::Zero();  // step per frame
+    double cost = 0;
+    int parent = 0;  // index in the previous frame's set
+  };
+  struct Generation {
+    std::vector<Pose> poses;
+    std::vector<int> parents;
+    FitQuality quality;
+  };
+
+  void Predict(int64_t frame);
+  void Perturb(int64_t frame, int round, int first, int count, double scale);
+  void Weigh(const FrameTarget& target);
+  void Resample(int64_t frame, int round);
+  MotionPrior PriorFor(const Particle& particle) const;
+
+  const PoseScorer& scorer_;
+  ParticleFilterOptions options_;
+  double noise_scale_ = 1;
+  PoseVector noise_;      // process noise per step entry
+  std::vector<Particle> particles_;
+  std::vector<Particle> scratch_;
+  std::vector<Pose> parents_;  // each particle's pose in the previous frame (for the prior)
+  std::vector<double> weights_;
+  std::vector<double> cumulative_;
+  std::vector<Generation> history_;  // ring of lag + 1 generations
+  std::vector<LocalFitWorkspace> fit_workspaces_;
+  int64_t steps_ = 0;
+  int64_t frame_ = 0;
+  const FrameTarget* target_ = nullptr;
+  Pose best_pose_;
+  FitQuality best_quality_;
+  double total_cost_ = 0;
+};
+
+}  // namespace takeoff::track

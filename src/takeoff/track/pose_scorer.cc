@@ -1,0 +1,237 @@
+#include "takeoff/track/pose_scorer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "takeoff/core/error.h"
+#include "takeoff/track/pose_space.h"
+
+namespace takeoff::track {
+
+void ScoringOptions::Check() const {
+  CheckOption(clamp_px > 0, "scoring.clamp_px", clamp_px, "must be > 0");
+  CheckOption(inside_sigma_px > 0, "scoring.inside_sigma_px", inside_sigma_px, "must be > 0");
+  CheckOption(cover_sigma_px > 0, "scoring.cover_sigma_px", cover_sigma_px, "must be > 0");
+  CheckOption(edge_weight >= 0, "scoring.edge_weight", edge_weight, "must be >= 0");
+  CheckOption(edge_gradient > 0, "scoring.edge_gradient", edge_gradient, "must be > 0");
+  CheckOption(cover_samples >= 16 && cover_samples <= kMaxCoverSamples, "scoring.cover_samples", cover_samples, "must be in [16, 256]");
+  CheckOption(equilibrium_weight >= 0, "scoring.equilibrium_weight", equilibrium_weight, "must be >= 0");
+  CheckOption(floor_sigma_m > 0, "scoring.floor_sigma_m", floor_sigma_m, "must be > 0");
+  CheckOption(shutter >= 0 && shutter <= 1, "scoring.shutter", shutter, "must be in [0, 1]");
+}
+
+void FrameTarget::Prepare(const vision::Evidence& evidence, int max_samples) {
+  distance_outside_ = &evidence.distance_outside;
+  gradient_magnitude_ = &evidence.gradient_magnitude;
+  gradient_orientation_ = &evidence.gradient_orientation;
+  num_samples_ = 0;
+  area_ = 0;
+  const cv::Rect box = evidence.status.athlete_box;
+  if (box.area() <= 0) return;
+  max_samples = std::clamp(max_samples, 1, kMaxCoverSamples);
+  area_ = cv::countNonZero(evidence.silhouette(box));
+  if (area_ == 0) return;
+  // A grid step that gives about max_samples pixels inside the silhouette;
+  // shrink it until enough land inside (thin poses), then take every k-th.
+  double step = std::max(1.0, std::sqrt(static_cast<double>(area_) / max_samples));
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    int count = 0;
+    for (double y = box.y + 0.5 * step; y < box.y + box.height; y += step) {
+      const uint8_t* row = evidence.silhouette.ptr<uint8_t>(static_cast<int>(y));
+      for (double x = box.x + 0.5 * step; x < box.x + box.width; x += step) {
+        if (row[static_cast<int>(x)] == 0) continue;
+        if (count < kMaxCoverSamples) {
+          samples_[count] = Eigen::Vector2f(static_cast<float>(std::floor(x) + 0.5),
+                                            static_cast<float>(std::floor(y) + 0.5));
+        }
+        ++count;
+      }
+    }
+    if (count <= max_samples || attempt == 3) {
+      num_samples_ = std::min(count, max_samples);
+      return;
+    }
+    step *= std::sqrt(static_cast<double>(count) / max_samples) * 1.02;
+  }
+}
+
+PoseScorer::PoseScorer(const Skeleton& skeleton, const BodySolids& solids, const Camera& camera,
+                       const ScoringOptions& options)
+    : skeleton_(skeleton), solids_(solids), camera_(camera), options_(options) {
+  options_.Check();
+}
+
+int PoseScorer::NumResiduals(const FrameTarget& target) const {
+  return kNumSegments * (kInsideAlong * kInsideAcross + 2 * kEdgeAlong) +
+         target.num_cover_samples() + kNumJointDofs + kNumPoseDofs + kNumFloorResiduals;
+}
+
+namespace {
+
+// Bilinear look-up of a CV_32FC1 image at a formats.md pixel position;
+// `outside` beyond the image.
+float Sample(const cv::Mat& image, float u, float v, float outside) {
+  const float x = u - 0.5f;
+  const float y = v - 0.5f;
+  if (!(x >= 0 && y >= 0 && x < image.cols - 1 && y < image.rows - 1)) return outside;
+  const int x0 = static_cast<int>(x);
+  const int y0 = static_cast<int>(y);
+  const float fx = x - x0;
+  const float fy = y - y0;
+  const float* r0 = image.ptr<float>(y0) + x0;
+  const float* r1 = image.ptr<float>(y0 + 1) + x0;
+  return (1 - fy) * ((1 - fx) * r0[0] + fx * r0[1]) + fy * ((1 - fx) * r1[0] + fx * r1[1]);
+}
+
+// Nearest-pixel look-up; `outside` beyond the image.
+float SampleNearest(const cv::Mat& image, float u, float v, float outside) {
+  const int x = static_cast<int>(std::floor(u));
+  const int y = static_cast<int>(std::floor(v));
+  if (x < 0 || y < 0 || x >= image.cols || y >= image.rows) return outside;
+  return image.ptr<float>(y)[x];
+}
+
+// Signed distance from q to the surface of a capsule (negative inside).
+float CapsuleDistance(const ImageCapsule& c, const Eigen::Vector2f& q) {
+  const Eigen::Vector2f ab = c.b - c.a;
+  const float length2 = ab.squaredNorm();
+  float t = length2 > 1e-6f ? (q - c.a).dot(ab) / length2 : 0.0f;
+  t = std::clamp(t, 0.0f, 1.0f);
+  const Eigen::Vector2f closest = c.a + t * ab;
+  return (q - closest).norm() - (c.radius_a + t * (c.radius_b - c.radius_a));
+}
+
+float NearestCapsule(const ImageCapsules& capsules, const Eigen::Vector2f& q, float limit) {
+  float best = limit;
+  for (const ImageCapsule& c : capsules) {
+    if (!c.visible) continue;
+    best = std::min(best, CapsuleDistance(c, q));
+  }
+  return best;
+}
+
+// Whether the expected motion is fast enough to smear the picture.
+bool MovesFast(const PoseVector& velocity) {
+  return velocity.segment<3>(kRootRotationIndex).norm() > DegToRad(6) ||
+         velocity.head<3>().norm() > 0.04 ||
+         velocity.tail<kNumJointDofs>().cwiseAbs().maxCoeff() > DegToRad(12);
+}
+
+}  // namespace
+
+double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const MotionPrior& prior,
+                             double* residuals, FitQuality* quality) const {
+  SegmentPoses world_from_segment;
+  ForwardKinematics(skeleton_, pose, &world_from_segment);
+  ImageCapsules capsules;
+  ProjectSolids(camera_, solids_, world_from_segment, &capsules);
+
+  const float clamp = options_.clamp_px;
+  int n = 0;
+  int inside_hits = 0;
+  // Inside: the model's area should lie in the silhouette.
+  const cv::Mat& outside = target.distance_outside();
+  for (const ImageCapsule& c : capsules) {
+    const Eigen::Vector2f ab = c.b - c.a;
+    const float length = ab.norm();
+    const Eigen::Vector2f normal =
+        length > 1e-3f ? Eigen::Vector2f(-ab.y() / length, ab.x() / length) : Eigen::Vector2f(1, 0);
+    for (int i = 0; i < kInsideAlong; ++i) {
+      const float t = (i + 0.5f) / kInsideAlong;
+      const Eigen::Vector2f centre = c.a + t * ab;
+      const float radius = c.radius_a + t * (c.radius_b - c.radius_a);
+      for (int j = 0; j < kInsideAcross; ++j) {
+        const float across = (kInsideAcross == 1) ? 0.0f : (2.0f * j / (kInsideAcross - 1) - 1.0f) * 0.6f;
+        const Eigen::Vector2f p = centre + across * radius * normal;
+        const float d = c.visible ? std::min(Sample(outside, p.x(), p.y(), clamp), clamp) : clamp;
+        inside_hits += d < 2.0f;
+        residuals[n++] = d / options_.inside_sigma_px;
+      }
+    }
+  }
+
+  // Edge: the outline of each segment should lie on image edges across it.
+  const cv::Mat& magnitude = target.gradient_magnitude();
+  const cv::Mat& orientation = target.gradient_orientation();
+  const float edge_scale = options_.edge_weight;
+  for (const ImageCapsule& c : capsules) {
+    const Eigen::Vector2f ab = c.b - c.a;
+    const float length = ab.norm();
+    const Eigen::Vector2f normal =
+        length > 1e-3f ? Eigen::Vector2f(-ab.y() / length, ab.x() / length) : Eigen::Vector2f(1, 0);
+    for (int side = -1; side <= 1; side += 2) {
+      for (int i = 0; i < kEdgeAlong; ++i) {
+        const float t = (i + 0.5f) / kEdgeAlong;
+        const float radius = c.radius_a + t * (c.radius_b - c.radius_a);
+        const Eigen::Vector2f p = c.a + t * ab + static_cast<float>(side) * radius * normal;
+        float support = 0;
+        if (c.visible) {
+          const float g = SampleNearest(magnitude, p.x(), p.y(), 0.0f);
+          const float angle = SampleNearest(orientation, p.x(), p.y(), 0.0f);
+          const float alignment = std::abs(std::cos(angle) * normal.x() + std::sin(angle) * normal.y());
+          support = std::min(1.0f, g / options_.edge_gradient) * alignment;
+        }
+        residuals[n++] = edge_scale * (1.0f - support);
+      }
+    }
+  }
+
+  // Cover: every silhouette sample should be near the model (or the model
+  // smeared back over the exposure, when it moves fast).
+  const bool smear = options_.shutter > 0 && MovesFast(prior.velocity);
+  ImageCapsules smeared;
+  if (smear) {
+    const Pose earlier = ApplyStep(pose, -options_.shutter * prior.velocity);
+    SegmentPoses earlier_segments;
+    ForwardKinematics(skeleton_, earlier, &earlier_segments);
+    ProjectSolids(camera_, solids_, earlier_segments, &smeared);
+  }
+  int cover_hits = 0;
+  for (int i = 0; i < target.num_cover_samples(); ++i) {
+    const Eigen::Vector2f& q = target.cover_sample(i);
+    float d = NearestCapsule(capsules, q, clamp);
+    if (smear && d > 0) d = std::min(d, NearestCapsule(smeared, q, clamp));
+    d = std::clamp(d, 0.0f, clamp);
+    cover_hits += d < 2.0f;
+    residuals[n++] = d / options_.cover_sigma_px;
+  }
+
+  // Priors: equilibria, motion, floor.
+  const double eq = std::sqrt(options_.equilibrium_weight);
+  for (int i = 0; i < kNumJointDofs; ++i) {
+    residuals[n++] = eq * (pose.joint_angles[i] - kDofTable[i].equilibrium) / kDofTable[i].spread;
+  }
+  if (prior.active) {
+    const PoseVector off = Difference(pose, prior.predicted);
+    for (int i = 0; i < kNumPoseDofs; ++i) residuals[n++] = off[i] / prior.sigma[i];
+  } else {
+    for (int i = 0; i < kNumPoseDofs; ++i) residuals[n++] = 0;
+  }
+  const double ankle_height = skeleton_.dimension(Dimension::kAnkleHeight);
+  for (Segment foot : {Segment::kLeftFoot, Segment::kRightFoot}) {
+    const Eigen::Vector3d toe_tip = solids_[static_cast<int>(foot)].end;
+    const Eigen::Vector3d heel(0, 0, -ankle_height);
+    const Eigen::Vector3d toe(toe_tip.x(), toe_tip.y(), -ankle_height);
+    for (const Eigen::Vector3d& point : {heel, toe}) {
+      const double z = (world_from_segment[static_cast<int>(foot)] * point).z();
+      residuals[n++] = std::max(0.0, -z) / options_.floor_sigma_m;
+    }
+  }
+
+  double cost = 0;
+  for (int i = 0; i < n; ++i) cost += residuals[i] * residuals[i];
+  if (quality) {
+    quality->cost = cost;
+    quality->inside_fraction = static_cast<double>(inside_hits) / (kNumSegments * kInsideAlong * kInsideAcross);
+    quality->cover_fraction =
+        target.num_cover_samples() > 0 ? static_cast<double>(cover_hits) / target.num_cover_samples() : 0.0;
+  }
+  return cost;
+}
+
+double PoseScorer::Cost(const Pose& pose, const FrameTarget& target, const MotionPrior& prior) const {
+  std::array<double, kMaxResiduals> residuals;
+  return Residuals(pose, target, prior, residuals.data());
+}
+
+}  // namespace takeoff::track

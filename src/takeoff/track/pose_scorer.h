@@ -1,0 +1,128 @@
+#pragma once
+
+// How well a pose explains one frame: the tracker's observation model, as a
+// fixed-length vector of residuals r (cost = sum r^2) that both the particle
+// weights (exp(-beta cost)) and the local minimisation (Levenberg-Marquardt on
+// the same residuals) use. Terms, each a residual per sample:
+//
+//   inside   model in the silhouette: points spread over every projected
+//            segment, the silhouette's outside distance transform there;
+//   cover    silhouette covered by the model: a fixed grid of silhouette
+//            pixels, each one's distance to the nearest projected segment
+//            (to the body smeared over the exposure when it moves fast, so
+//            a blurred limb is not pulled back to where it was);
+//   edge     the paper's edge error (Equation 2): on each segment's outline,
+//            1 - (normalised gradient magnitude x |cos| of the angle between
+//            the image gradient and the outline's normal);
+//   priors   the joints' Gaussian equilibria (skeleton.h), the motion prior
+//            (distance from the predicted pose in units of the process
+//            noise), and feet above the floor.
+//
+// Distances are clamped (a far miss costs no more than a near one, so one
+// wrong limb does not swamp the rest). Everything is fixed-size: scoring
+// allocates nothing.
+
+#include <array>
+
+#include <opencv2/core.hpp>
+
+#include "takeoff/body/kinematics.h"
+#include "takeoff/geom/camera.h"
+#include "takeoff/track/body_outline.h"
+#include "takeoff/vision/evidence.h"
+
+namespace takeoff::track {
+
+// Weights and scales of the observation model.
+struct ScoringOptions {
+  float clamp_px = 10.0f;         // distances beyond count as this, pixels, > 0
+  float inside_sigma_px = 2.0f;   // scale of the inside term, pixels, > 0
+  float cover_sigma_px = 2.0f;    // scale of the cover term, pixels, > 0
+  float edge_weight = 0.5f;       // weight of one edge residual, >= 0
+  float edge_gradient = 0.15f;    // gradient magnitude counted as a full edge, > 0
+  int cover_samples = 160;        // silhouette pixels sampled per frame, 16..kMaxCoverSamples
+  double equilibrium_weight = 0.3;  // weight of the joint equilibria, >= 0
+  double floor_sigma_m = 0.01;    // feet below the floor, metres, > 0
+  float shutter = 0.5f;           // exposure as a fraction of the frame time, for the smear, [0, 1]
+  void Check() const;             // throws InvalidOptions naming the field
+};
+
+// Samples per segment along the spine and across it (inside term).
+inline constexpr int kInsideAlong = 4;
+inline constexpr int kInsideAcross = 3;
+// Outline samples per segment side (edge term).
+inline constexpr int kEdgeAlong = 3;
+inline constexpr int kMaxCoverSamples = 256;
+inline constexpr int kNumFloorResiduals = 4;
+inline constexpr int kMaxResiduals = kNumSegments * (kInsideAlong * kInsideAcross + 2 * kEdgeAlong) +
+                                     kMaxCoverSamples + kNumJointDofs + kNumPoseDofs +
+                                     kNumFloorResiduals;
+
+// One frame's evidence as the scorer reads it. Prepare() once per frame.
+class FrameTarget {
+ public:
+  // Keeps references to `evidence`'s images (which must outlive the target's
+  // use) and picks up to `max_samples` silhouette pixels on a regular grid
+  // over its bounding box. No allocation.
+  void Prepare(const vision::Evidence& evidence, int max_samples);
+
+  const cv::Mat& distance_outside() const { return *distance_outside_; }
+  const cv::Mat& gradient_magnitude() const { return *gradient_magnitude_; }
+  const cv::Mat& gradient_orientation() const { return *gradient_orientation_; }
+  int num_cover_samples() const { return num_samples_; }
+  const Eigen::Vector2f& cover_sample(int i) const { return samples_[i]; }
+  // Silhouette area, pixels.
+  int silhouette_area() const { return area_; }
+
+ private:
+  const cv::Mat* distance_outside_ = nullptr;
+  const cv::Mat* gradient_magnitude_ = nullptr;
+  const cv::Mat* gradient_orientation_ = nullptr;
+  std::array<Eigen::Vector2f, kMaxCoverSamples> samples_;
+  int num_samples_ = 0;
+  int area_ = 0;
+};
+
+// What the pose is expected to be from the motion so far.
+struct MotionPrior {
+  Pose predicted;                          // the process model's prediction
+  PoseVector sigma = PoseVector::Ones();   // its uncertainty per step entry (> 0)
+  PoseVector velocity = PoseVector::Zero();  // expected step per frame (smears fast motion)
+  bool active = false;  // false: no motion prior term (its residuals are zero)
+};
+
+// How a pose fits, besides its cost.
+struct FitQuality {
+  double cost = 0;             // sum of squared residuals
+  double inside_fraction = 0;  // model samples within 2 px of the silhouette
+  double cover_fraction = 0;   // silhouette samples within 2 px of the model
+};
+
+// Scores poses against frames for one athlete seen by one camera. Immutable;
+// safe to share between threads.
+class PoseScorer {
+ public:
+  PoseScorer(const Skeleton& skeleton, const BodySolids& solids, const Camera& camera,
+             const ScoringOptions& options);
+
+  // Number of residuals for `target` (the same for every pose).
+  int NumResiduals(const FrameTarget& target) const;
+  // Fills residuals[0 .. NumResiduals) for `pose`; returns the cost.
+  // `quality` is filled when given.
+  double Residuals(const Pose& pose, const FrameTarget& target, const MotionPrior& prior,
+                   double* residuals, FitQuality* quality = nullptr) const;
+  // The cost alone.
+  double Cost(const Pose& pose, const FrameTarget& target, const MotionPrior& prior) const;
+
+  const Skeleton& skeleton() const { return skeleton_; }
+  const Camera& camera() const { return camera_; }
+  const ScoringOptions& options() const { return options_; }
+
+ private:
+  Skeleton skeleton_;
+  BodySolids solids_;
+  Camera camera_;
+  ScoringOptions options_;
+};
+
+}  // namespace takeoff::track

@@ -1,0 +1,166 @@
+#include "takeoff/track/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "takeoff/core/error.h"
+#include "takeoff/track/initialise.h"
+
+namespace takeoff::track {
+
+void TrackerOptions::Check() const {
+  filter.Check();
+  scoring.Check();
+  start_fit.Check();
+  CheckOption(num_headings >= 1, "tracker.num_headings", num_headings, "must be >= 1");
+  CheckOption(hypotheses >= 1, "tracker.hypotheses", hypotheses, "must be >= 1");
+  CheckOption(decision_s >= 0, "tracker.decision_s", decision_s, "must be >= 0");
+  CheckOption(start_confidence > 0 && start_confidence <= 1, "tracker.start_confidence",
+              start_confidence, "must be in (0, 1]");
+  CheckOption(lost_confidence >= 0 && lost_confidence < 1, "tracker.lost_confidence",
+              lost_confidence, "must be in [0, 1)");
+  CheckOption(lost_after >= 1, "tracker.lost_after", lost_after, "must be >= 1");
+  CheckOption(min_height_px >= 1, "tracker.min_height_px", min_height_px, "must be >= 1");
+}
+
+double ConfidenceOf(const FitQuality& quality) {
+  return std::sqrt(std::max(0.0, quality.inside_fraction) * std::max(0.0, quality.cover_fraction));
+}
+
+Tracker::Tracker(const PoseScorer& scorer, double fps, const TrackerOptions& options)
+    : scorer_(scorer), options_(options), fps_(fps) {
+  CheckOption(fps > 0, "fps", fps, "must be > 0");
+  decision_frames_ = static_cast<int>(std::lround(options_.decision_s * fps));
+  // The filters must remember the whole decision window (it is output at the decision).
+  options_.filter.history = std::max(options_.filter.lag, decision_frames_) + 2;
+  options_.Check();
+}
+
+namespace {
+
+bool HasAthlete(const vision::Evidence& evidence, int min_height_px) {
+  return !evidence.status.no_person && evidence.status.athlete_box.height >= min_height_px;
+}
+
+double AngleBetween(double a, double b) {
+  return std::abs(std::remainder(a - b, 2 * M_PI));
+}
+
+}  // namespace
+
+bool Tracker::TryStart(int64_t frame, const vision::Evidence& evidence) {
+  if (evidence.status.cut_by_border) return false;
+  target_.Prepare(evidence, options_.scoring.cover_samples);
+  const std::vector<StartingPose> starts = StartingPoses(
+      scorer_, target_, evidence.status.athlete_box, options_.num_headings, options_.start_fit);
+  if (starts.empty()) return false;
+  FitQuality quality;
+  std::array<double, kMaxResiduals> residuals;
+  scorer_.Residuals(starts[0].pose, target_, MotionPrior(), residuals.data(), &quality);
+  if (ConfidenceOf(quality) < options_.start_confidence) return false;
+  // The best start, then the best ones facing clearly elsewhere.
+  std::vector<const StartingPose*> chosen = {&starts[0]};
+  for (const StartingPose& s : starts) {
+    if (static_cast<int>(chosen.size()) >= options_.hypotheses) break;
+    bool distinct = true;
+    for (const StartingPose* c : chosen) distinct &= AngleBetween(s.heading, c->heading) > M_PI / 2 - 1e-6;
+    if (distinct) chosen.push_back(&s);
+  }
+  filters_.clear();
+  for (const StartingPose* s : chosen) {
+    auto filter = std::make_unique<ParticleFilter>(scorer_, options_.filter, fps_);
+    filter->Reset(s->pose);
+    filter->Step(frame, target_);
+    filters_.push_back(std::move(filter));
+  }
+  pending_.push_back({frame, 0});
+  low_streak_ = 0;
+  mode_ = (filters_.size() > 1 && decision_frames_ > 0) ? Mode::kDeciding : Mode::kTracking;
+  return true;
+}
+
+void Tracker::EmitFiltered(bool all, std::vector<TrackedFrame>* finished) {
+  if (filters_.empty()) return;
+  const ParticleFilter& filter = *filters_[0];
+  while (!pending_.empty()) {
+    const int back = static_cast<int>(filter.num_steps() - 1 - pending_.front().step);
+    if (!all && back < options_.filter.lag) break;
+    const FilterEstimate estimate = filter.Smoothed(back);
+    TrackedFrame out;
+    out.frame = pending_.front().frame;
+    out.status = io::FrameStatus::kTracked;
+    out.confidence = ConfidenceOf(estimate.quality);
+    out.pose = estimate.pose;
+    finished->push_back(out);
+    pending_.pop_front();
+  }
+}
+
+void Tracker::EndTrack(int lost_tail, std::vector<TrackedFrame>* finished) {
+  if (mode_ == Mode::kDeciding) {
+    std::stable_sort(filters_.begin(), filters_.end(), [](const auto& a, const auto& b) {
+      return a->total_cost() < b->total_cost();
+    });
+  }
+  // Frames before the losing streak are final now; the streak's frames are lost.
+  std::vector<Pending> tail;
+  while (lost_tail-- > 0 && !pending_.empty()) {
+    tail.insert(tail.begin(), pending_.back());
+    pending_.pop_back();
+  }
+  EmitFiltered(true, finished);
+  for (const Pending& p : tail) {
+    TrackedFrame out;
+    out.frame = p.frame;
+    out.status = io::FrameStatus::kLost;
+    finished->push_back(out);
+  }
+  filters_.clear();
+  pending_.clear();
+  mode_ = Mode::kSearching;
+  low_streak_ = 0;
+}
+
+void Tracker::Push(int64_t frame, const vision::Evidence& evidence, std::vector<TrackedFrame>* finished) {
+  if (mode_ == Mode::kSearching) {
+    const bool person = HasAthlete(evidence, options_.min_height_px);
+    if (person && TryStart(frame, evidence)) return;
+    TrackedFrame out;
+    out.frame = frame;
+    out.status = person ? io::FrameStatus::kInitialising : io::FrameStatus::kLost;
+    finished->push_back(out);
+    return;
+  }
+  if (!HasAthlete(evidence, options_.min_height_px)) {
+    EndTrack(0, finished);
+    TrackedFrame out;
+    out.frame = frame;
+    out.status = io::FrameStatus::kLost;
+    finished->push_back(out);
+    return;
+  }
+  target_.Prepare(evidence, options_.scoring.cover_samples);
+  for (auto& filter : filters_) filter->Step(frame, target_);
+  pending_.push_back({frame, filters_[0]->num_steps() - 1});
+  if (mode_ == Mode::kDeciding) {
+    if (filters_[0]->num_steps() <= decision_frames_) return;
+    std::stable_sort(filters_.begin(), filters_.end(), [](const auto& a, const auto& b) {
+      return a->total_cost() < b->total_cost();
+    });
+    filters_.resize(1);
+    mode_ = Mode::kTracking;
+  }
+  const double confidence = ConfidenceOf(filters_[0]->best_quality());
+  low_streak_ = confidence < options_.lost_confidence ? low_streak_ + 1 : 0;
+  if (low_streak_ >= options_.lost_after) {
+    EndTrack(low_streak_, finished);
+    return;
+  }
+  EmitFiltered(false, finished);
+}
+
+void Tracker::Finish(std::vector<TrackedFrame>* finished) {
+  if (mode_ != Mode::kSearching) EndTrack(low_streak_ >= options_.lost_after ? low_streak_ : 0, finished);
+}
+
+}  // namespace takeoff::track

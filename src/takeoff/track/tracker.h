@@ -1,0 +1,90 @@
+#pragma once
+
+// The 3D tracker: frames of evidence in, one pose (or an honest "lost") per
+// frame out, each final `lag` frames after it came in.
+//
+// States. Searching: no athlete yet, or the last one was lost; every frame
+// with a whole (not border-cut) person is tried: starting poses upright at
+// several headings are fitted (initialise.h) and, if one explains the
+// silhouette well enough, the best `hypotheses` headings (front/back and
+// left/right look alike in a silhouette) are each tracked by a particle filter
+// until `decision_frames` have passed; the hypothesis with the lower summed
+// cost wins and its smoothed trajectory is output from the first frame.
+// Tracking: one filter; a frame without a person, or `lost_after` frames in a
+// row below `lost_confidence`, ends the track (those frames are "lost", with
+// no pose) and the tracker searches again.
+//
+// Memory is bounded by the lag and the decision window, not the video length.
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "takeoff/io/analysis_file.h"
+#include "takeoff/track/particle_filter.h"
+
+namespace takeoff::track {
+
+// Tracker settings.
+struct TrackerOptions {
+  ParticleFilterOptions filter;
+  ScoringOptions scoring;
+  LocalFitOptions start_fit = {12, 1e-3, 0.004, 0.01};  // fitting the starting poses
+  int num_headings = 8;           // starting headings tried, >= 1
+  int hypotheses = 2;             // headings tracked until the decision, >= 1
+  double decision_s = 0.6;        // how long they run before the decision, seconds, >= 0
+  double start_confidence = 0.6;  // a starting pose must reach this, (0, 1]
+  double lost_confidence = 0.35;  // below this a frame counts towards losing the track, [0, 1)
+  int lost_after = 4;             // consecutive such frames that end it, >= 1
+  int min_height_px = 20;         // smaller silhouettes are no athlete, >= 1
+  void Check() const;             // throws InvalidOptions naming the field
+};
+
+// One output frame.
+struct TrackedFrame {
+  int64_t frame = 0;
+  io::FrameStatus status = io::FrameStatus::kInitialising;
+  double confidence = 0;        // 0..1
+  std::optional<Pose> pose;     // present only when tracked
+};
+
+// Confidence of a fit: the geometric mean of the share of the model inside
+// the silhouette and the share of the silhouette covered by the model.
+double ConfidenceOf(const FitQuality& quality);
+
+class Tracker {
+ public:
+  // `scorer` must outlive the tracker.
+  Tracker(const PoseScorer& scorer, double fps, const TrackerOptions& options);
+
+  // Tracks one frame (frames strictly increasing) and appends the frames
+  // that became final to `finished`, in frame order.
+  void Push(int64_t frame, const vision::Evidence& evidence, std::vector<TrackedFrame>* finished);
+  // Appends every frame still pending.
+  void Finish(std::vector<TrackedFrame>* finished);
+
+ private:
+  enum class Mode { kSearching, kDeciding, kTracking };
+  struct Pending {
+    int64_t frame = 0;
+    int64_t step = 0;  // the filter step that filtered it
+  };
+
+  bool TryStart(int64_t frame, const vision::Evidence& evidence);
+  void EmitFiltered(bool all, std::vector<TrackedFrame>* finished);
+  void EndTrack(int lost_tail, std::vector<TrackedFrame>* finished);
+
+  const PoseScorer& scorer_;
+  TrackerOptions options_;
+  double fps_;
+  int decision_frames_ = 0;
+  Mode mode_ = Mode::kSearching;
+  std::vector<std::unique_ptr<ParticleFilter>> filters_;  // hypotheses; [0] once decided
+  std::deque<Pending> pending_;
+  FrameTarget target_;
+  int low_streak_ = 0;
+};
+
+}  // namespace takeoff::track
