@@ -22,6 +22,7 @@ struct AnalyzeFlags {
   std::string out;
   std::string camera;
   std::string background;
+  std::string silhouettes;
   double athlete_height = 0;  // 0: not given
   double athlete_mass = 0;    // 0: not given
   std::string sex = "female";
@@ -40,6 +41,7 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
   if (flags.athlete_mass != 0) options.mass_kg = flags.athlete_mass;
   if (!flags.camera.empty()) options.camera = io::ReadCameraFile(flags.camera);
   options.background_path = flags.background;
+  options.silhouettes_dir = flags.silhouettes;
   options.tracker.filter.num_threads = flags.threads;
   options.tracker.filter.seed = flags.seed;
   if (flags.particles != 0) options.tracker.filter.num_particles = flags.particles;
@@ -76,6 +78,9 @@ Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global) {
   app->add_option("--athlete-mass", flags->athlete_mass, "Body mass, kg (default: from height and sex)")
       ->check(CLI::Range(10.0, 250.0));
   app->add_option("--sex", flags->sex, "female or male (anthropometric tables; default female)");
+  app->add_option("--silhouettes", flags->silhouettes,
+                  "Diagnostics: folder of silhouettes NNNN.png to use instead of computed ones "
+                  "(e.g. a synthetic clip's masks/, to measure the tracker alone)");
   app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 256));
   app->add_option("--particles", flags->particles, "Particles per hypothesis (default 120)")

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "takeoff/body/mass_model.h"
 #include "takeoff/core/error.h"
@@ -111,6 +112,28 @@ std::optional<Setup> SetupFrom(const vision::Evidence& evidence, const VideoAnal
   return setup;
 }
 
+// Replaces the silhouette of `evidence` by silhouettes_dir/NNNN.png and
+// recomputes what depends on it (distance transform, box, presence).
+void UseGivenSilhouette(const std::string& dir, int64_t frame, vision::Evidence* evidence) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "/%04lld.png", static_cast<long long>(frame));
+  const cv::Mat mask = cv::imread(dir + name, cv::IMREAD_GRAYSCALE);
+  if (mask.empty() || mask.size() != evidence->silhouette.size()) {
+    throw InputError("silhouette '" + dir + name + "' is missing or not the video's size");
+  }
+  cv::threshold(mask, evidence->silhouette, 127, 255, cv::THRESH_BINARY);
+  cv::Mat inverse = 255 - evidence->silhouette;
+  cv::distanceTransform(inverse, evidence->distance_outside, cv::DIST_L2, 3);
+  const cv::Rect box = cv::boundingRect(evidence->silhouette);
+  vision::FrameStatus& status = evidence->status;
+  status.athlete_box = box;
+  status.no_person = box.area() == 0;
+  status.people = status.no_person ? 0 : 1;
+  status.several_people = false;
+  status.cut_by_border = !status.no_person && (box.x <= 0 || box.y <= 0 || box.br().x >= mask.cols ||
+                                               box.br().y >= mask.rows);
+}
+
 }  // namespace
 
 VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions& options) {
@@ -136,6 +159,7 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
   std::unique_ptr<track::Tracker> tracker;
   std::vector<track::TrackedFrame> finished;
   std::vector<io::FrameRecord> records;
+  double radius_scale = 1.0;
   const double fps = properties.fps;
 
   auto record = [&](const track::TrackedFrame& t) {
@@ -153,11 +177,18 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
   io::FrameStamp stamp;
   while (source->Read(&frame, &stamp)) {
     extractor.Compute(frame, &evidence);
+    if (!options.silhouettes_dir.empty()) UseGivenSilhouette(options.silhouettes_dir, stamp.index, &evidence);
     if (!tracker) setup = SetupFrom(evidence, options, properties);
     if (setup && !tracker) {
       skeleton = std::make_unique<Skeleton>(DefaultDimensions(setup->athlete));
       masses = std::make_unique<MassModel>(setup->athlete, *skeleton);
-      const track::BodySolids solids = track::MakeBodySolids(*skeleton, DefaultSegmentShapes(*skeleton));
+      track::BodySolids solids = track::MakeBodySolids(*skeleton, DefaultSegmentShapes(*skeleton));
+      track::FrameTarget target;
+      target.Prepare(evidence, options.tracker.scoring.cover_samples);
+      radius_scale = track::FitRadiusScale(*skeleton, solids, setup->camera, options.tracker.scoring, target,
+                                           evidence.status.athlete_box, {0.9, 1.0, 1.1, 1.2, 1.35},
+                                           4, options.tracker.start_fit);
+      track::ScaleRadii(radius_scale, &solids);
       scorer = std::make_unique<track::PoseScorer>(*skeleton, solids, setup->camera, options.tracker.scoring);
       tracker = std::make_unique<track::Tracker>(*scorer, fps, options.tracker);
     }

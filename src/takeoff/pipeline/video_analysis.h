@@ -37,6 +37,10 @@ struct VideoAnalysisOptions {
   std::optional<double> mass_kg;         // unset: default for the sex
   Sex sex = Sex::kFemale;
   std::string background_path;           // image of the empty scene; "" = learn it
+  // Diagnostics: a folder of silhouettes NNNN.png (0/255, numbered from 0000
+  // like `takeoff synth`'s masks) that replace the computed ones, to measure
+  // the tracker apart from the foreground extraction. "" = compute them.
+  std::string silhouettes_dir;
   vision::BackgroundLearnerOptions background;
   vision::EvidenceOptions evidence;
   track::TrackerOptions tracker;

@@ -29,6 +29,15 @@ BodySolids MakeBodySolids(const Skeleton& skeleton,
   return solids;
 }
 
+void ScaleRadii(double scale, BodySolids* solids) {
+  for (SegmentSolid& solid : *solids) {
+    for (int end = 0; end < 2; ++end) {
+      solid.half_width[end] *= scale;
+      solid.half_depth[end] *= scale;
+    }
+  }
+}
+
 namespace {
 
 // Half-width of an ellipse (semi-axes hw along u, hd along v) perpendicular

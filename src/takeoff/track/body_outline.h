@@ -34,6 +34,9 @@ using BodySolids = std::array<SegmentSolid, kNumSegments>;
 // Solids from the skeleton and the segment shapes (DefaultSegmentShapes).
 BodySolids MakeBodySolids(const Skeleton& skeleton, const std::array<SegmentShape, kNumSegments>& shapes);
 
+// Multiplies every half-width and half-depth by `scale` (> 0).
+void ScaleRadii(double scale, BodySolids* solids);
+
 // One segment in the image: the projected spine and the half-widths there.
 struct ImageCapsule {
   Eigen::Vector2f a = Eigen::Vector2f::Zero();  // projected spine start, formats.md pixels

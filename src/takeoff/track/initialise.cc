@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "takeoff/body/kinematics.h"
 #include "takeoff/geom/rotation.h"
@@ -64,6 +65,24 @@ std::vector<StartingPose> StartingPoses(const PoseScorer& scorer, const FrameTar
   std::sort(starts.begin(), starts.end(),
             [](const StartingPose& a, const StartingPose& b) { return a.cost < b.cost; });
   return starts;
+}
+
+double FitRadiusScale(const Skeleton& skeleton, const BodySolids& solids, const Camera& camera,
+                      const ScoringOptions& scoring, const FrameTarget& target, const cv::Rect& box,
+                      const std::vector<double>& scales, int num_headings, const LocalFitOptions& fit) {
+  double best_scale = 1.0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (double scale : scales) {
+    BodySolids scaled = solids;
+    ScaleRadii(scale, &scaled);
+    const PoseScorer scorer(skeleton, scaled, camera, scoring);
+    const std::vector<StartingPose> starts = StartingPoses(scorer, target, box, num_headings, fit);
+    if (!starts.empty() && starts[0].cost < best_cost) {
+      best_cost = starts[0].cost;
+      best_scale = scale;
+    }
+  }
+  return best_scale;
 }
 
 }  // namespace takeoff::track

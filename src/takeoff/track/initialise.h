@@ -41,4 +41,11 @@ std::vector<StartingPose> StartingPoses(const PoseScorer& scorer, const FrameTar
                                         const cv::Rect& box, int num_headings,
                                         const LocalFitOptions& fit);
 
+// The clone body's first adaptation to the athlete: the scale of every
+// segment's cross-section (clothing, build) among `scales` whose best
+// starting pose fits the silhouette best.
+double FitRadiusScale(const Skeleton& skeleton, const BodySolids& solids, const Camera& camera,
+                      const ScoringOptions& scoring, const FrameTarget& target, const cv::Rect& box,
+                      const std::vector<double>& scales, int num_headings, const LocalFitOptions& fit);
+
 }  // namespace takeoff::track

@@ -14,7 +14,7 @@ namespace takeoff::track {
 
 // How far and how carefully to descend.
 struct LocalFitOptions {
-  int iterations = 4;            // Gauss-Newton steps, >= 0
+  int iterations = 6;            // Gauss-Newton steps, >= 0
   double initial_damping = 1e-3;  // Levenberg-Marquardt lambda (relative to diag(J^T J)), > 0
   double position_step = 0.004;  // finite-difference step of the root position, metres, > 0
   double angle_step = 0.01;      // finite-difference step of rotations and joints, radians, > 0

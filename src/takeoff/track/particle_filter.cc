@@ -18,11 +18,16 @@ void ParticleFilterOptions::Check() const {
   CheckOption(lag >= 0, "filter.lag", lag, "must be >= 0");
   CheckOption(history == 0 || history >= lag + 1, "filter.history", history, "must be 0 or >= lag + 1");
   CheckOption(position_noise_m > 0, "filter.position_noise_m", position_noise_m, "must be > 0");
+  CheckOption(depth_noise_share > 0 && depth_noise_share <= 1, "filter.depth_noise_share",
+              depth_noise_share, "must be in (0, 1]");
   CheckOption(rotation_noise_rad > 0, "filter.rotation_noise_rad", rotation_noise_rad, "must be > 0");
   CheckOption(trunk_noise_rad > 0, "filter.trunk_noise_rad", trunk_noise_rad, "must be > 0");
   CheckOption(limb_noise_rad > 0, "filter.limb_noise_rad", limb_noise_rad, "must be > 0");
   CheckOption(velocity_damping >= 0 && velocity_damping <= 1, "filter.velocity_damping",
               velocity_damping, "must be in [0, 1]");
+  CheckOption(velocity_gain > 0 && velocity_gain <= 1, "filter.velocity_gain", velocity_gain, "must be in (0, 1]");
+  CheckOption(airborne_rotation_factor >= 1, "filter.airborne_rotation_factor",
+              airborne_rotation_factor, "must be >= 1");
   CheckOption(prior_sigmas > 0, "filter.prior_sigmas", prior_sigmas, "must be > 0");
   fit.Check();
 }
@@ -101,6 +106,7 @@ ParticleFilter::ParticleFilter(const PoseScorer& scorer, const ParticleFilterOpt
   CheckOption(fps > 0, "fps", fps, "must be > 0");
   noise_scale_ = std::sqrt(30.0 / fps);
   noise_.head<3>().setConstant(options_.position_noise_m);
+  noise_[1] *= options_.depth_noise_share;  // world y: away from the camera
   noise_.segment<3>(kRootRotationIndex).setConstant(options_.rotation_noise_rad);
   for (int i = 0; i < kNumJointDofs; ++i) {
     noise_[kJointIndex + i] = IsTrunkDof(i) ? options_.trunk_noise_rad : options_.limb_noise_rad;
@@ -147,12 +153,18 @@ void ParticleFilter::Predict(int64_t frame) {
       Particle& p = particles_[i];
       Stream stream(options_.seed, frame, 0, i);
       PoseVector step = options_.velocity_damping * p.velocity;
-      if (steps_ > 1 && FeetClearance(scorer_.skeleton(), p.pose) > 0.05) {
-        step[2] -= g_per_frame2;  // ballistic: the root falls under gravity
+      const bool airborne = FeetClearance(scorer_.skeleton(), p.pose) > 0.05;
+      if (steps_ > 1 && airborne) step[2] -= g_per_frame2;  // ballistic: the root falls under gravity
+      // The first frames after a reset know no velocity: wider noise. Off the
+      // floor the body may spin fast (saltos): wider rotation noise.
+      // Particle 0 is the elite (the best of the last frame): it follows the
+      // motion model exactly, so the filter never loses what it had.
+      const double widen = i == 0 ? 0.0 : (steps_ <= 1 ? 2.0 : 1.0);
+      const double spin = airborne ? options_.airborne_rotation_factor : 1.0;
+      for (int k = 0; k < kNumPoseDofs; ++k) {
+        const bool rotation = k >= kRootRotationIndex && k < kRootRotationIndex + 3;
+        step[k] += widen * (rotation ? spin : 1.0) * noise_[k] * stream.Normal();
       }
-      // The first frames after a reset know no velocity: wider noise.
-      const double widen = steps_ <= 1 ? 2.0 : 1.0;
-      for (int k = 0; k < kNumPoseDofs; ++k) step[k] += widen * noise_[k] * stream.Normal();
       parents_[i] = p.pose;
       p.pose = ApplyStep(p.pose, step);
       p.parent = i;
@@ -163,7 +175,7 @@ void ParticleFilter::Predict(int64_t frame) {
 void ParticleFilter::Perturb(int64_t frame, int round, int first, int count, double scale) {
   const int n = options_.num_particles;
   ParallelFor(n, kChunk, options_.num_threads, [&](int, int begin, int end) {
-    for (int i = begin; i < end; ++i) {
+    for (int i = std::max(begin, 1); i < end; ++i) {  // the elite stays
       Stream stream(options_.seed, frame, round, i);
       PoseVector step = PoseVector::Zero();
       for (int k = first; k < first + count; ++k) step[k] = scale * noise_[k] * stream.Normal();
@@ -217,6 +229,12 @@ void ParticleFilter::Resample(int64_t frame, int round) {
     while (i < n - 1 && cumulative_[i] < r) ++i;
     scratch_[j] = particles_[i];
   }
+  // The elite: the lowest cost goes to index 0 whatever the draw.
+  int best = 0;
+  for (int k = 1; k < n; ++k) {
+    if (particles_[k].cost < particles_[best].cost) best = k;
+  }
+  scratch_[0] = particles_[best];
   particles_.swap(scratch_);
 }
 
@@ -249,8 +267,11 @@ void ParticleFilter::Step(int64_t frame, const FrameTarget& target) {
   prior.sigma = options_.prior_sigmas * noise_;
   LocalFit(scorer_, target, prior, options_.fit, &fit_workspaces_[0], &refined.pose);
   refined.cost = scorer_.Cost(refined.pose, target, PriorFor(refined));
-  particles_[worst] = refined;
-  best = worst;
+  if (refined.cost <= particles_[best].cost) {
+    particles_[worst] = particles_[0];
+    particles_[0] = refined;
+  }
+  best = 0;
   // Final weights for the smoothing: the likelihood at this frame.
   Weigh(target);
   for (int i = 0; i < n; ++i) {
@@ -260,7 +281,8 @@ void ParticleFilter::Step(int64_t frame, const FrameTarget& target) {
   Generation& g = history_[steps_ % history_.size()];
   for (int i = 0; i < n; ++i) {
     Particle& p = particles_[i];
-    p.velocity = Difference(p.pose, parents_[p.parent]);
+    // Velocity: the last step, smoothed (the raw step carries the process noise).
+    p.velocity += options_.velocity_gain * (Difference(p.pose, parents_[p.parent]) - p.velocity);
     g.poses[i] = p.pose;
     g.parents[i] = p.parent;
   }

@@ -5,7 +5,9 @@
 // c(i) >= r) with a constant-velocity process model (plus gravity on the
 // root while the body is off the floor), annealed layers whose sharpness is
 // chosen so that a fixed share of the particles survives (Deutscher et al.),
-// partitioned sampling (root and trunk, then legs, then arms, then head), the
+// partitioned sampling (root and trunk, then legs, then arms, then head), an
+// elite particle (the best one is carried through every frame untouched by
+// noise, so the filter never loses the pose it had), the
 // hard joint limits, and a local minimisation (local_fit.h) of the best
 // particle in every frame. Forward smoothing: every particle remembers its
 // parent, so the estimate of frame t is the weighted mean, at t, of the
@@ -33,10 +35,14 @@ struct ParticleFilterOptions {
   int num_threads = 0;       // <= 0: all cores
   // Process noise per frame at 30 fps (scaled by sqrt(30 / fps) otherwise).
   double position_noise_m = 0.03;
-  double rotation_noise_rad = 0.08;
+  double depth_noise_share = 0.4;  // of it along world y (the camera's depth), (0, 1]:
+                                   // depth is what a silhouette shows least
+  double rotation_noise_rad = 0.05;
+  double airborne_rotation_factor = 3.0;  // rotation noise off the floor, x, >= 1
   double trunk_noise_rad = 0.05;
-  double limb_noise_rad = 0.12;
-  double velocity_damping = 0.9;  // share of the last step carried into the next, [0, 1]
+  double limb_noise_rad = 0.07;
+  double velocity_damping = 0.9;  // share of the velocity carried into the next step, [0, 1]
+  double velocity_gain = 0.5;     // velocity += gain (last step - velocity), (0, 1]
   double prior_sigmas = 2.5;      // motion prior width in process-noise units, > 0
   LocalFitOptions fit;
   void Check() const;  // throws InvalidOptions naming the field

@@ -12,11 +12,14 @@ void ScoringOptions::Check() const {
   CheckOption(clamp_px > 0, "scoring.clamp_px", clamp_px, "must be > 0");
   CheckOption(inside_sigma_px > 0, "scoring.inside_sigma_px", inside_sigma_px, "must be > 0");
   CheckOption(cover_sigma_px > 0, "scoring.cover_sigma_px", cover_sigma_px, "must be > 0");
+  CheckOption(cover_tolerance_px >= 0, "scoring.cover_tolerance_px", cover_tolerance_px, "must be >= 0");
   CheckOption(edge_weight >= 0, "scoring.edge_weight", edge_weight, "must be >= 0");
   CheckOption(edge_gradient > 0, "scoring.edge_gradient", edge_gradient, "must be > 0");
   CheckOption(cover_samples >= 16 && cover_samples <= kMaxCoverSamples, "scoring.cover_samples", cover_samples, "must be in [16, 256]");
   CheckOption(equilibrium_weight >= 0, "scoring.equilibrium_weight", equilibrium_weight, "must be >= 0");
   CheckOption(floor_sigma_m > 0, "scoring.floor_sigma_m", floor_sigma_m, "must be > 0");
+  CheckOption(support_sigma_m > 0, "scoring.support_sigma_m", support_sigma_m, "must be > 0");
+  CheckOption(min_head_height_m >= 0, "scoring.min_head_height_m", min_head_height_m, "must be >= 0");
   CheckOption(shutter >= 0 && shutter <= 1, "scoring.shutter", shutter, "must be in [0, 1]");
 }
 
@@ -191,8 +194,8 @@ double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const 
     const Eigen::Vector2f& q = target.cover_sample(i);
     float d = NearestCapsule(capsules, q, clamp);
     if (smear && d > 0) d = std::min(d, NearestCapsule(smeared, q, clamp));
-    d = std::clamp(d, 0.0f, clamp);
     cover_hits += d < 2.0f;
+    d = std::clamp(d - options_.cover_tolerance_px, 0.0f, clamp);
     residuals[n++] = d / options_.cover_sigma_px;
   }
 
@@ -207,16 +210,34 @@ double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const 
   } else {
     for (int i = 0; i < kNumPoseDofs; ++i) residuals[n++] = 0;
   }
+  // Floor: nothing below it (strong), and the lowest point of the feet and
+  // hands drawn weakly towards it (the body stands on something unless the
+  // image says otherwise: this ties the depth in stance).
   const double ankle_height = skeleton_.dimension(Dimension::kAnkleHeight);
+  double lowest = 1e9;
   for (Segment foot : {Segment::kLeftFoot, Segment::kRightFoot}) {
     const Eigen::Vector3d toe_tip = solids_[static_cast<int>(foot)].end;
     const Eigen::Vector3d heel(0, 0, -ankle_height);
     const Eigen::Vector3d toe(toe_tip.x(), toe_tip.y(), -ankle_height);
     for (const Eigen::Vector3d& point : {heel, toe}) {
       const double z = (world_from_segment[static_cast<int>(foot)] * point).z();
+      lowest = std::min(lowest, z);
       residuals[n++] = std::max(0.0, -z) / options_.floor_sigma_m;
     }
   }
+  for (Segment hand : {Segment::kLeftHand, Segment::kRightHand}) {
+    const Eigen::Vector3d tip = solids_[static_cast<int>(hand)].end;
+    const double z = (world_from_segment[static_cast<int>(hand)] * tip).z();
+    lowest = std::min(lowest, z);
+    residuals[n++] = std::max(0.0, -z) / options_.floor_sigma_m;
+  }
+  residuals[n++] = std::max(0.0, lowest) / options_.support_sigma_m;
+  // The head stays well off the floor (no skill lands on it): this rules out
+  // the upside-down body that fits an upright silhouette as well.
+  const double head_z = (world_from_segment[static_cast<int>(Segment::kHead)] *
+                         (0.5 * (solids_[static_cast<int>(Segment::kHead)].start +
+                                 solids_[static_cast<int>(Segment::kHead)].end))).z();
+  residuals[n++] = std::max(0.0, options_.min_head_height_m - head_z) / options_.floor_sigma_m;
 
   double cost = 0;
   for (int i = 0; i < n; ++i) cost += residuals[i] * residuals[i];

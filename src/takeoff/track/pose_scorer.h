@@ -16,7 +16,8 @@
 //            the image gradient and the outline's normal);
 //   priors   the joints' Gaussian equilibria (skeleton.h), the motion prior
 //            (distance from the predicted pose in units of the process
-//            noise), and feet above the floor.
+//            noise), feet and hands above the floor, and the lowest of them
+//            weakly drawn to it.
 //
 // Distances are clamped (a far miss costs no more than a near one, so one
 // wrong limb does not swamp the rest). Everything is fixed-size: scoring
@@ -38,11 +39,14 @@ struct ScoringOptions {
   float clamp_px = 10.0f;         // distances beyond count as this, pixels, > 0
   float inside_sigma_px = 2.0f;   // scale of the inside term, pixels, > 0
   float cover_sigma_px = 2.0f;    // scale of the cover term, pixels, > 0
+  float cover_tolerance_px = 1.0f;  // silhouette this close to the model counts as covered, >= 0
   float edge_weight = 0.5f;       // weight of one edge residual, >= 0
   float edge_gradient = 0.15f;    // gradient magnitude counted as a full edge, > 0
   int cover_samples = 160;        // silhouette pixels sampled per frame, 16..kMaxCoverSamples
-  double equilibrium_weight = 0.3;  // weight of the joint equilibria, >= 0
-  double floor_sigma_m = 0.01;    // feet below the floor, metres, > 0
+  double equilibrium_weight = 1.0;  // weight of the joint equilibria, >= 0
+  double floor_sigma_m = 0.01;    // feet or hands below the floor, metres, > 0
+  double support_sigma_m = 0.1;   // lowest foot or hand point above the floor, metres, > 0
+  double min_head_height_m = 0.3; // head centre below this height is penalised, metres, >= 0
   float shutter = 0.5f;           // exposure as a fraction of the frame time, for the smear, [0, 1]
   void Check() const;             // throws InvalidOptions naming the field
 };
@@ -53,7 +57,8 @@ inline constexpr int kInsideAcross = 3;
 // Outline samples per segment side (edge term).
 inline constexpr int kEdgeAlong = 3;
 inline constexpr int kMaxCoverSamples = 256;
-inline constexpr int kNumFloorResiduals = 4;
+inline constexpr int kNumFloorResiduals = 8;  // 4 foot and 2 hand points below the floor,
+                                              // the lowest above it, the head too low
 inline constexpr int kMaxResiduals = kNumSegments * (kInsideAlong * kInsideAcross + 2 * kEdgeAlong) +
                                      kMaxCoverSamples + kNumJointDofs + kNumPoseDofs +
                                      kNumFloorResiduals;

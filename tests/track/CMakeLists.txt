@@ -1,0 +1,3 @@
+takeoff_add_test(track_test
+  SOURCES pose_space_test.cc tracker_test.cc
+  LINK takeoff::track)

@@ -1,0 +1,216 @@
+// The tracker against evidence drawn from the model itself: the scorer
+// prefers the true pose, the local fit moves towards it, the particle filter
+// follows a moving body the same way with 1 and 2 threads, and a scene with
+// nobody in it gives only lost frames.
+
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "takeoff/body/anthropometry.h"
+#include "takeoff/track/initialise.h"
+#include "takeoff/track/pose_space.h"
+#include "takeoff/track/tracker.h"
+
+namespace takeoff::track {
+namespace {
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+
+Camera TestCamera(double pitch = -0.05) {
+  CameraIntrinsics intrinsics;
+  intrinsics.image_width = kWidth;
+  intrinsics.image_height = kHeight;
+  intrinsics.fx = intrinsics.fy = 280;
+  intrinsics.cx = 160;
+  intrinsics.cy = 120;
+  CameraPose pose;
+  pose.height = 1.0;
+  pose.pitch = pitch;
+  return Camera(intrinsics, pose);
+}
+
+struct World {
+  Skeleton skeleton{DefaultDimensions(Athlete::Default(Sex::kFemale))};
+  BodySolids solids = MakeBodySolids(skeleton, DefaultSegmentShapes(skeleton));
+  Camera camera = TestCamera();
+  PoseScorer scorer{skeleton, solids, camera, ScoringOptions()};
+};
+
+// Evidence whose silhouette is the union of the projected capsules of `pose`.
+void DrawEvidence(const World& world, const Pose* pose, vision::Evidence* evidence) {
+  evidence->silhouette = cv::Mat::zeros(kHeight, kWidth, CV_8UC1);
+  if (pose) {
+    SegmentPoses segments;
+    ForwardKinematics(world.skeleton, *pose, &segments);
+    ImageCapsules capsules;
+    ProjectSolids(world.camera, world.solids, segments, &capsules);
+    for (const ImageCapsule& c : capsules) {
+      if (!c.visible) continue;
+      const int radius = std::max(1, static_cast<int>(std::lround(0.5 * (c.radius_a + c.radius_b))));
+      cv::line(evidence->silhouette, cv::Point(c.a.x() - 0.5f, c.a.y() - 0.5f),
+               cv::Point(c.b.x() - 0.5f, c.b.y() - 0.5f), 255, 2 * radius, cv::LINE_8);
+    }
+  }
+  cv::Mat inverse = 255 - evidence->silhouette;
+  cv::distanceTransform(inverse, evidence->distance_outside, cv::DIST_L2, 3);
+  evidence->gradient_magnitude = cv::Mat::zeros(kHeight, kWidth, CV_32FC1);
+  evidence->gradient_orientation = cv::Mat::zeros(kHeight, kWidth, CV_32FC1);
+  evidence->status = vision::FrameStatus();
+  evidence->status.athlete_box = cv::boundingRect(evidence->silhouette);
+  evidence->status.no_person = evidence->status.athlete_box.area() == 0;
+}
+
+Pose TruePose(const World& world, double t = 0) {
+  Pose pose = StandingPose(world.skeleton, 0.1, 4.5);
+  pose.root_rotation = Eigen::Vector3d(0, 0, M_PI / 2);  // side view
+  pose.angle(Dof::kLeftShoulderFlexion) = 0.6 + t;
+  pose.angle(Dof::kRightShoulderFlexion) = 0.4;
+  pose.angle(Dof::kLeftHipFlexion) = 0.3;
+  pose.angle(Dof::kLeftKneeFlexion) = 0.5;
+  pose.root_position.x() += 0.5 * t;
+  return pose;
+}
+
+double KeypointError2d(const World& world, const Pose& a, const Pose& b) {
+  const Keypoints ka = KeypointsFromPose(world.skeleton, a);
+  const Keypoints kb = KeypointsFromPose(world.skeleton, b);
+  double sum = 0;
+  for (int i = 0; i < kNumKeypoints; ++i) sum += (*world.camera.Project(ka[i]) - *world.camera.Project(kb[i])).norm();
+  return sum / kNumKeypoints;
+}
+
+TEST(PoseScorer, PrefersTheTruePoseToPerturbedOnes) {
+  const World world;
+  const Pose truth = TruePose(world);
+  vision::Evidence evidence;
+  DrawEvidence(world, &truth, &evidence);
+  FrameTarget target;
+  target.Prepare(evidence, 160);
+  ASSERT_GT(target.num_cover_samples(), 100);
+  const double true_cost = world.scorer.Cost(truth, target, MotionPrior());
+  for (int dof : {0, 1, 5, kJointIndex + static_cast<int>(Dof::kLeftKneeFlexion),
+                  kJointIndex + static_cast<int>(Dof::kRightShoulderFlexion)}) {
+    PoseVector step = PoseVector::Zero();
+    step[dof] = dof < 3 ? 0.08 : 0.4;
+    EXPECT_GT(world.scorer.Cost(ApplyStep(truth, step), target, MotionPrior()), true_cost) << dof;
+  }
+}
+
+TEST(LocalFit, MovesAPerturbedPoseTowardsTheTruth) {
+  const World world;
+  const Pose truth = TruePose(world);
+  vision::Evidence evidence;
+  DrawEvidence(world, &truth, &evidence);
+  FrameTarget target;
+  target.Prepare(evidence, 160);
+  PoseVector step = PoseVector::Zero();
+  step[0] = 0.12;
+  step[2] = -0.05;
+  step[kJointIndex + static_cast<int>(Dof::kLeftShoulderFlexion)] = 0.5;
+  step[kJointIndex + static_cast<int>(Dof::kLeftKneeFlexion)] = -0.4;
+  Pose pose = ApplyStep(truth, step);
+  const double before = KeypointError2d(world, pose, truth);
+  LocalFitWorkspace workspace;
+  LocalFitOptions options;
+  options.iterations = 10;
+  const double start_cost = world.scorer.Cost(pose, target, MotionPrior());
+  const double end_cost = LocalFit(world.scorer, target, MotionPrior(), options, &workspace, &pose);
+  EXPECT_LT(end_cost, 0.3 * start_cost);
+  EXPECT_LT(KeypointError2d(world, pose, truth), 0.5 * before);
+}
+
+TEST(Initialise, RecoversTheCameraHeightAndStatureFromABox) {
+  World world;
+  world.camera = TestCamera(0.0);  // CameraPoseFromBox assumes a level camera
+  const Pose truth = StandingPose(world.skeleton, 0.0, 4.5);
+  vision::Evidence evidence;
+  DrawEvidence(world, &truth, &evidence);
+  const cv::Rect box = evidence.status.athlete_box;
+  const auto stature = StatureFromBox(world.camera, box);
+  ASSERT_TRUE(stature.has_value());
+  // The drawn capsules' round caps reach a head radius above the vertex.
+  EXPECT_NEAR(*stature, world.skeleton.Stature() + 0.08, 0.04);
+  CameraIntrinsics level = world.camera.intrinsics();
+  const auto pose = CameraPoseFromBox(level, box, world.skeleton.Stature());
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_NEAR(pose->height, 1.0, 0.05);
+}
+
+// Tracks a short synthetic motion and returns the keypoint errors per frame.
+std::vector<TrackedFrame> TrackMotion(const World& world, int threads, int frames) {
+  TrackerOptions options;
+  options.filter.num_threads = threads;
+  options.filter.num_particles = 40;
+  options.decision_s = 0.1;
+  Tracker tracker(world.scorer, 30.0, options);
+  std::vector<TrackedFrame> out;
+  vision::Evidence evidence;
+  for (int k = 0; k < frames; ++k) {
+    const Pose truth = TruePose(world, k / 30.0);
+    DrawEvidence(world, &truth, &evidence);
+    tracker.Push(k, evidence, &out);
+  }
+  tracker.Finish(&out);
+  return out;
+}
+
+TEST(Tracker, FollowsAMovingBodyAndGivesTheSameResultWithOneAndTwoThreads) {
+  const World world;
+  const std::vector<TrackedFrame> one = TrackMotion(world, 1, 12);
+  const std::vector<TrackedFrame> two = TrackMotion(world, 2, 12);
+  ASSERT_EQ(one.size(), 12u);
+  ASSERT_EQ(two.size(), 12u);
+  for (int k = 0; k < 12; ++k) {
+    ASSERT_EQ(one[k].frame, k);
+    ASSERT_EQ(one[k].status, io::FrameStatus::kTracked) << k;
+    ASSERT_TRUE(one[k].pose && two[k].pose);
+    EXPECT_EQ(one[k].pose->ToVector(), two[k].pose->ToVector()) << k;
+    EXPECT_LT(KeypointError2d(world, *one[k].pose, TruePose(world, k / 30.0)), 5.0) << k;
+  }
+}
+
+TEST(Tracker, AnEmptySceneGivesOnlyLostFramesWithoutPoses) {
+  const World world;
+  Tracker tracker(world.scorer, 30.0, TrackerOptions());
+  std::vector<TrackedFrame> out;
+  vision::Evidence evidence;
+  for (int k = 0; k < 5; ++k) {
+    DrawEvidence(world, nullptr, &evidence);
+    tracker.Push(k, evidence, &out);
+  }
+  tracker.Finish(&out);
+  ASSERT_EQ(out.size(), 5u);
+  for (const TrackedFrame& f : out) {
+    EXPECT_EQ(f.status, io::FrameStatus::kLost);
+    EXPECT_FALSE(f.pose.has_value());
+  }
+}
+
+TEST(Tracker, ABodyThatVanishesEndsTheTrackInLostFrames) {
+  const World world;
+  TrackerOptions options;
+  options.filter.num_particles = 40;
+  options.decision_s = 0.1;
+  Tracker tracker(world.scorer, 30.0, options);
+  std::vector<TrackedFrame> out;
+  vision::Evidence evidence;
+  for (int k = 0; k < 14; ++k) {
+    const Pose truth = TruePose(world, k / 30.0);
+    DrawEvidence(world, k < 8 ? &truth : nullptr, &evidence);
+    tracker.Push(k, evidence, &out);
+  }
+  tracker.Finish(&out);
+  ASSERT_EQ(out.size(), 14u);
+  for (int k = 0; k < 14; ++k) {
+    EXPECT_EQ(out[k].frame, k);
+    EXPECT_EQ(out[k].status, k < 8 ? io::FrameStatus::kTracked : io::FrameStatus::kLost) << k;
+    EXPECT_EQ(out[k].pose.has_value(), k < 8) << k;
+  }
+}
+
+}  // namespace
+}  // namespace takeoff::track
