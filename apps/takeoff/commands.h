@@ -33,5 +33,6 @@ Subcommand AddEvidenceCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddReportCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddHistoryCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddTrainCommand(CLI::App& parent, const GlobalFlags& global);
+Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global);
 
 }  // namespace takeoff::app
