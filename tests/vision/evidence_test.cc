@@ -62,6 +62,32 @@ TEST(EvidenceExtractor, FindsAPersonAndFillsEveryBuffer) {
   EXPECT_GT(evidence.gradient_magnitude.at<float>(70, 60), 0.05f);
 }
 
+TEST(EvidenceExtractor, DistancesAreExactEuclidean) {
+  // Two people (one kept as the athlete) near the border, so that every case
+  // of the box-restricted transform is exercised; compared with OpenCV's exact
+  // transform.
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(9);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  for (int x : {0, 30, 140}) {
+    cv::Mat frame = scene.clone();
+    DrawPerson(&frame, cv::Rect(x, 20, 20, 70));
+    Evidence evidence;
+    extractor.Reset();
+    extractor.Compute(AddNoise(frame, rng), &evidence);
+    ASSERT_FALSE(evidence.status.no_person);
+    cv::Mat inside, outside, inverse;
+    cv::distanceTransform(evidence.silhouette, inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    cv::bitwise_not(evidence.silhouette, inverse);
+    cv::distanceTransform(inverse, outside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    double worst_inside = 0, worst_outside = 0;
+    cv::minMaxLoc(cv::abs(inside - evidence.distance_inside), nullptr, &worst_inside);
+    cv::minMaxLoc(cv::abs(outside - evidence.distance_outside), nullptr, &worst_outside);
+    EXPECT_LT(worst_inside, 1e-3) << "person at x = " << x;
+    EXPECT_LT(worst_outside, 1e-3) << "person at x = " << x;
+  }
+}
+
 TEST(EvidenceExtractor, CameraPanIsFlagged) {
   // A tiled room, so that a pan changes much of the picture.
   cv::Mat scene = MakeBackground(kSize);

@@ -16,7 +16,9 @@ constexpr int kSmallWidth = 160;  // width of the images the camera shift is est
 constexpr int kRatioStep = 4;     // brightness ratio sampled on every 4th row and column
 constexpr int kRefineRadius = 3;  // window of the outline refinement: (2 r + 1)^2 pixels
 constexpr int kCoreDepth = 2;     // erosions that leave the silhouette's core
-constexpr int kRefinePasses = 2;  // a halo two pixels wide takes two passes
+constexpr int kRefinePasses = 2;
+constexpr float kSigmoidRange = 15.0f;  // the soft foreground saturates beyond +-15
+constexpr int kSigmoidSteps = 40;       // table entries per unit  // a halo two pixels wide takes two passes
 
 std::string SizeText(const cv::Size& size) {
   return std::to_string(size.width) + "x" + std::to_string(size.height);
@@ -25,6 +27,49 @@ std::string SizeText(const cv::Size& size) {
 // Allocates `m` only when its size or type differ (then once per size).
 void Ensure(cv::Mat* m, cv::Size size, int type) {
   if (m->size() != size || m->type() != type) m->create(size, type);
+}
+
+
+// The lower envelope of the parabolas (q - v)^2 + f[v] over the v whose f is
+// finite, evaluated at q = 0 .. n - 1 into d (Felzenszwalb and Huttenlocher,
+// "Distance transforms of sampled functions", 2012). `v` and `z` hold n and
+// n + 1 entries; d[q] is infinite when no f is.
+void LowerEnvelope(const float* f, int stride_f, int n, float* d, int stride_d, int* v, float* z) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    const float fq = f[q * stride_f];
+    if (fq == kInf) continue;
+    if (k < 0) {
+      k = 0;
+      v[0] = q;
+      z[0] = -kInf;
+      z[1] = kInf;
+      continue;
+    }
+    float s = 0.0f;
+    while (true) {
+      const int p = v[k];
+      s = ((fq + static_cast<float>(q) * q) - (f[p * stride_f] + static_cast<float>(p) * p)) /
+          (2.0f * static_cast<float>(q - p));
+      if (s > z[k]) break;
+      --k;  // z[0] is -inf: k stays >= 0
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  if (k < 0) {
+    for (int q = 0; q < n; ++q) d[q * stride_d] = kInf;
+    return;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < static_cast<float>(q)) ++k;
+    const float dq = static_cast<float>(q - v[k]);
+    d[q * stride_d] = dq * dq + f[v[k] * stride_f];
+  }
 }
 
 }  // namespace
@@ -73,14 +118,29 @@ EvidenceExtractor::EvidenceExtractor(const BackgroundModel& background, const Op
   cv::resize(background_intensity_, background_grey_small_, cv::Size(small_width, small_height), 0,
              0, cv::INTER_AREA);
   cv::createHanningWindow(window_, background_grey_small_.size(), CV_32F);
+  UpdateInverseVariance();
+  reciprocal_.resize(3 * 255 + 1);
+  reciprocal_[0] = 0.0f;
+  for (size_t n = 1; n < reciprocal_.size(); ++n) reciprocal_[n] = 1.0f / static_cast<float>(n);
+  const int entries = static_cast<int>(2 * kSigmoidRange * kSigmoidSteps) + 1;
+  sigmoid_.resize(static_cast<size_t>(entries));
+  for (int i = 0; i < entries; ++i) {
+    const double t = static_cast<double>(i) / kSigmoidSteps - kSigmoidRange;
+    sigmoid_[static_cast<size_t>(i)] = static_cast<float>(1.0 / (1.0 + std::exp(-t)));
+  }
   ratios_.reserve(static_cast<size_t>((size.width / kRatioStep + 1) * (size.height / kRatioStep + 1)));
 }
 
 void EvidenceExtractor::Reset() { has_previous_ = false; }
 
+void EvidenceExtractor::UpdateInverseVariance() {
+  cv::multiply(background_.sigma(), background_.sigma(), inverse_variance_);
+  cv::divide(1.0, inverse_variance_, inverse_variance_);
+}
+
 void EvidenceExtractor::Colour(const cv::Mat& bgr, Evidence* evidence) {
-  constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
-  constexpr float kSixth = kTwoPi / 6.0f;
+  constexpr float kSixth = 2.0f * std::numbers::pi_v<float> / 6.0f;
+  const float* inverse = reciprocal_.data();  // 1 / n for n = 0 .. 765 (0 for n = 0)
   for (int y = 0; y < bgr.rows; ++y) {
     const uint8_t* in = bgr.ptr<uint8_t>(y);
     float* h = evidence->hue.ptr<float>(y);
@@ -92,19 +152,16 @@ void EvidenceExtractor::Colour(const cv::Mat& bgr, Evidence* evidence) {
       const int hi = std::max({b, g, r});
       const int lo = std::min({b, g, r});
       i[x] = static_cast<float>(sum) * (1.0f / (3.0f * 255.0f));
-      s[x] = sum > 0 ? 1.0f - 3.0f * static_cast<float>(lo) / static_cast<float>(sum) : 0.0f;
-      const int range = hi - lo;
-      float hue = 0.0f;
-      if (range > 0) {
-        const float inv = 1.0f / static_cast<float>(range);
-        if (hi == r) {
-          hue = static_cast<float>(g - b) * inv;
-          if (hue < 0.0f) hue += 6.0f;
-        } else if (hi == g) {
-          hue = static_cast<float>(b - r) * inv + 2.0f;
-        } else {
-          hue = static_cast<float>(r - g) * inv + 4.0f;
-        }
+      s[x] = sum > 0 ? 1.0f - 3.0f * static_cast<float>(lo) * inverse[sum] : 0.0f;
+      const float per_range = inverse[hi - lo];  // 0 for greys: hue 0
+      float hue;
+      if (hi == r) {
+        hue = static_cast<float>(g - b) * per_range;
+        if (hue < 0.0f) hue += 6.0f;
+      } else if (hi == g) {
+        hue = static_cast<float>(b - r) * per_range + 2.0f;
+      } else {
+        hue = static_cast<float>(r - g) * per_range + 4.0f;
       }
       h[x] = hue * kSixth;
     }
@@ -117,10 +174,11 @@ void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidenc
   const float chroma2 = options_.shadow_chroma_sigmas * options_.shadow_chroma_sigmas;
   const float lo = options_.shadow_min_ratio, hi = options_.shadow_max_ratio;
   const float seed2 = options_.min_seed_contrast * options_.min_seed_contrast;
+  int weak_count = 0;
   for (int y = 0; y < bgr.rows; ++y) {
     const uint8_t* in = bgr.ptr<uint8_t>(y);
     const float* mean = background_.mean().ptr<float>(y);
-    const float* sigma = background_.sigma().ptr<float>(y);
+    const float* inverse_variance = inverse_variance_.ptr<float>(y);
     float* prob = evidence->foreground.ptr<float>(y);
     uint8_t* strong = strong_.ptr<uint8_t>(y);
     uint8_t* weak = weak_.ptr<uint8_t>(y);
@@ -131,7 +189,7 @@ void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidenc
       for (int c = 0; c < 3; ++c) {
         v[c] = in[3 * x + c];
         m[c] = gain * mean[3 * x + c];
-        w[c] = 1.0f / (sigma[3 * x + c] * sigma[3 * x + c]);
+        w[c] = inverse_variance[3 * x + c];
         const float d = v[c] - m[c];
         d2 += d * d * w[c];
         levels2 += d * d;
@@ -161,11 +219,17 @@ void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidenc
       // Background: chi-square with 3 degrees of freedom; the foreground is
       // flat in colour, with the prior folded into weak_sigmas (p = 0.5 there).
       const float t = 0.5f * (d2 - weak2);
-      prob[x] = t > 30.0f ? 1.0f : (t < -30.0f ? 0.0f : 1.0f / (1.0f + std::exp(-t)));
+      prob[x] = t >= kSigmoidRange
+                    ? 1.0f
+                    : (t <= -kSigmoidRange
+                           ? 0.0f
+                           : sigmoid_[static_cast<int>((t + kSigmoidRange) * kSigmoidSteps + 0.5f)]);
       weak[x] = d2 > weak2 ? 255 : 0;
+      weak_count += d2 > weak2 ? 1 : 0;
       strong[x] = d2 > strong2 && levels2 > seed2 ? 255 : 0;
     }
   }
+  weak_count_ = weak_count;
 }
 
 void EvidenceExtractor::RefineOutline(const cv::Mat& bgr, const cv::Rect& box, cv::Mat* silhouette) {
@@ -350,22 +414,27 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
     }
   }
 
-  // Fill holes: background not connected to the outside, up to a size.
+  // Fill holes: background not connected to the outside, up to a size; all
+  // of them lie in the silhouette's box (worked on with a one-pixel frame).
   if (area > 0 && options_.max_hole_fraction > 0.0f) {
-    fill_.setTo(0);
-    silhouette.copyTo(fill_(cv::Rect(1, 1, cols, rows)));
-    cv::floodFill(fill_, cv::Point(0, 0), cv::Scalar(128), nullptr, cv::Scalar(), cv::Scalar(), 4);
-    cv::compare(fill_(cv::Rect(1, 1, cols, rows)), 0, holes_, cv::CMP_EQ);
+    const cv::Rect box(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+    cv::Mat framed = fill_(cv::Rect(0, 0, box.width + 2, box.height + 2));
+    framed.setTo(0);
+    silhouette(box).copyTo(framed(cv::Rect(1, 1, box.width, box.height)));
+    cv::floodFill(framed, cv::Point(0, 0), cv::Scalar(128), nullptr, cv::Scalar(), cv::Scalar(), 4);
+    cv::Mat holes = holes_(cv::Rect(0, 0, box.width, box.height));
+    cv::compare(framed(cv::Rect(1, 1, box.width, box.height)), 0, holes, cv::CMP_EQ);
+    cv::Mat hole_labels = labels_(cv::Rect(0, 0, box.width, box.height));
     const int hole_count =
-        cv::connectedComponentsWithStats(holes_, labels_, stats_, centroids_, 4, CV_32S);
+        cv::connectedComponentsWithStats(holes, hole_labels, stats_, centroids_, 4, CV_32S);
     const int max_hole = static_cast<int>(options_.max_hole_fraction * area);
     for (int l = 1; l < hole_count; ++l) {
       if (stats_.at<int>(l, cv::CC_STAT_AREA) > max_hole) continue;
       const cv::Rect r(stats_.at<int>(l, cv::CC_STAT_LEFT), stats_.at<int>(l, cv::CC_STAT_TOP),
                        stats_.at<int>(l, cv::CC_STAT_WIDTH), stats_.at<int>(l, cv::CC_STAT_HEIGHT));
       for (int y = r.y; y < r.y + r.height; ++y) {
-        const int* lab = labels_.ptr<int>(y);
-        uint8_t* out = silhouette.ptr<uint8_t>(y);
+        const int* lab = hole_labels.ptr<int>(y);
+        uint8_t* out = silhouette.ptr<uint8_t>(y + box.y) + box.x;
         for (int x = r.x; x < r.x + r.width; ++x) {
           if (lab[x] == l) {
             out[x] = 255;
@@ -383,7 +452,97 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
   has_previous_ = area > 0;
 }
 
+void EvidenceExtractor::Distances(Evidence* evidence) {
+  // Exact Euclidean distances, separable: squared distances along columns,
+  // then the lower envelope along rows. Only the silhouette's box has
+  // silhouette pixels, so columns outside it are infinite and only its
+  // columns enter the row pass; inside distances are zero outside the box.
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const cv::Mat& mask = evidence->silhouette;
+  const int rows = mask.rows, cols = mask.cols;
+  const cv::Rect box = evidence->status.athlete_box;
+  cv::Mat& outside = evidence->distance_outside;
+  cv::Mat& inside = evidence->distance_inside;
+  inside.setTo(0.0f);
+  if (box.area() == 0) {
+    outside.setTo(static_cast<float>(rows + cols));
+    return;
+  }
+  int* v = envelope_v_.data();
+  float* z = envelope_z_.data();
+  float* line = line_.data();
+  // Outside: f = 0 on the silhouette.
+  for (int x = box.x; x < box.x + box.width; ++x) {
+    for (int y = 0; y < rows; ++y) line[y] = mask.ptr<uint8_t>(y)[x] != 0 ? 0.0f : kInf;
+    LowerEnvelope(line, 1, rows, columns_.ptr<float>(0) + x, cols, v, z);
+  }
+  for (int y = 0; y < rows; ++y) {
+    float* out = outside.ptr<float>(y);
+    const float* g = columns_.ptr<float>(y) + box.x;
+    // The envelope over the box's columns, evaluated over the whole row.
+    int k = -1;
+    float s = 0.0f;
+    for (int q = 0; q < box.width; ++q) {
+      if (g[q] == kInf) continue;
+      if (k < 0) {
+        k = 0;
+        v[0] = q;
+        z[0] = -kInf;
+        z[1] = kInf;
+        continue;
+      }
+      while (true) {
+        const int p = v[k];
+        s = ((g[q] + static_cast<float>(q) * q) - (g[p] + static_cast<float>(p) * p)) /
+            (2.0f * static_cast<float>(q - p));
+        if (s > z[k]) break;
+        --k;
+      }
+      ++k;
+      v[k] = q;
+      z[k] = s;
+      z[k + 1] = kInf;
+    }
+    if (k < 0) {  // no silhouette pixel in any column: cannot happen inside the box
+      for (int x = 0; x < cols; ++x) out[x] = static_cast<float>(rows + cols);
+      continue;
+    }
+    k = 0;
+    for (int x = 0; x < cols; ++x) {
+      const float q = static_cast<float>(x - box.x);
+      while (z[k + 1] < q) ++k;
+      const float dq = q - static_cast<float>(v[k]);
+      out[x] = dq * dq + g[v[k]];
+    }
+    for (int x = 0; x < cols; ++x) out[x] = std::sqrt(out[x]);
+  }
+  // Inside: f = 0 off the silhouette, within the box grown by one pixel
+  // (pixels beyond the image count as far, as in cv::distanceTransform).
+  const cv::Rect roi =
+      cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) & cv::Rect(0, 0, cols, rows);
+  for (int x = roi.x; x < roi.x + roi.width; ++x) {
+    for (int y = 0; y < roi.height; ++y) {
+      line[y] = mask.ptr<uint8_t>(roi.y + y)[x] != 0 ? kInf : 0.0f;
+    }
+    LowerEnvelope(line, 1, roi.height, columns_.ptr<float>(roi.y) + x, cols, v, z);
+  }
+  for (int y = roi.y; y < roi.y + roi.height; ++y) {
+    float* out = inside.ptr<float>(y) + roi.x;
+    const float* g = columns_.ptr<float>(y) + roi.x;
+    LowerEnvelope(g, 1, roi.width, out, 1, v, z);
+    const uint8_t* in = mask.ptr<uint8_t>(y) + roi.x;
+    for (int x = 0; x < roi.width; ++x) out[x] = in[x] != 0 ? std::sqrt(out[x]) : 0.0f;
+  }
+}
+
 void EvidenceExtractor::EstimateCamera(const cv::Mat& bgr, Evidence* evidence) {
+  // Phase correlation alone wanders on a static scene with little texture or
+  // many movers; a camera that moved also changes much of the picture, so
+  // the shift is only estimated (and the flag only raised) when it did.
+  const double changed = static_cast<double>(weak_count_) / static_cast<double>(weak_.total());
+  evidence->status.camera_shift_px = 0.0f;
+  evidence->status.moving_camera = false;
+  if (changed <= options_.min_changed_fraction) return;
   cv::resize(evidence->intensity, frame_grey_small_, background_grey_small_.size(), 0, 0,
              cv::INTER_AREA);
   double response = 0.0;
@@ -391,11 +550,7 @@ void EvidenceExtractor::EstimateCamera(const cv::Mat& bgr, Evidence* evidence) {
       cv::phaseCorrelate(background_grey_small_, frame_grey_small_, window_, &response);
   const double scale = static_cast<double>(bgr.cols) / background_grey_small_.cols;
   evidence->status.camera_shift_px = static_cast<float>(std::hypot(shift.x, shift.y) * scale);
-  // Phase correlation alone wanders on a static scene with little texture or
-  // many movers; a camera that moved also changes much of the picture.
-  const double changed = static_cast<double>(cv::countNonZero(weak_)) / weak_.total();
-  evidence->status.moving_camera = evidence->status.camera_shift_px > options_.max_camera_shift_px &&
-                                   changed > options_.min_changed_fraction;
+  evidence->status.moving_camera = evidence->status.camera_shift_px > options_.max_camera_shift_px;
 }
 
 void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
@@ -420,6 +575,15 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
   Ensure(&weak_, size, CV_8UC1);
   Ensure(&inverse_, size, CV_8UC1);
   Ensure(&core_, size, CV_8UC1);
+  Ensure(&holes_, size, CV_8UC1);
+  Ensure(&labels_, size, CV_32SC1);
+  Ensure(&columns_, size, CV_32FC1);
+  const size_t longest = static_cast<size_t>(std::max(size.width, size.height)) + 2;
+  if (line_.size() < longest) {
+    line_.resize(longest);
+    envelope_v_.resize(longest);
+    envelope_z_.resize(longest + 1);
+  }
   Ensure(&contrast_, size, CV_32FC1);
   Ensure(&fill_, cv::Size(size.width + 2, size.height + 2), CV_8UC1);
   FrameStatus& status = evidence->status;
@@ -449,10 +613,7 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
   ForegroundScores(bgr, gain_, evidence);
   SelectAthlete(bgr, evidence);
 
-  cv::distanceTransform(evidence->silhouette, evidence->distance_inside, cv::DIST_L2,
-                        cv::DIST_MASK_5);
-  cv::bitwise_not(evidence->silhouette, inverse_);
-  cv::distanceTransform(inverse_, evidence->distance_outside, cv::DIST_L2, cv::DIST_MASK_5);
+  Distances(evidence);
 
   cv::Sobel(evidence->intensity, grad_x_, CV_32F, 1, 0, 3, 0.125);
   cv::Sobel(evidence->intensity, grad_y_, CV_32F, 0, 1, 3, 0.125);
@@ -465,6 +626,7 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
     cv::threshold(evidence->distance_outside, grad_x_, 3.0, 255.0, cv::THRESH_BINARY_INV);
     grad_x_.convertTo(inverse_, CV_8U);
     background_.Update(bgr, inverse_, options_.update_rate);
+    UpdateInverseVariance();
     cv::transform(background_.mean(), background_intensity_,
                   cv::Matx13f(1.0f, 1.0f, 1.0f) * (1.0f / (3.0f * 255.0f)));
   }

@@ -35,7 +35,9 @@ struct FrameStatus {
   bool no_person = false;        // no foreground region large enough for a person
   bool several_people = false;   // more than one region large enough for a person
   bool cut_by_border = false;    // the athlete's region touches the image border
-  float camera_shift_px = 0;     // estimated global shift against the background, pixels
+  float camera_shift_px = 0;     // estimated global shift against the background, pixels;
+                                 // 0 (not estimated) unless min_changed_fraction of the
+                                 // pixels changed
   float brightness_ratio = 1;    // median frame / background intensity
   float foreground_fraction = 0; // share of pixels in the silhouette
   int people = 0;                // regions large enough for a person
@@ -118,6 +120,8 @@ class EvidenceExtractor {
   void SelectAthlete(const cv::Mat& bgr, Evidence* evidence);
   void RefineOutline(const cv::Mat& bgr, const cv::Rect& box, cv::Mat* silhouette);
   void EstimateCamera(const cv::Mat& bgr, Evidence* evidence);
+  void Distances(Evidence* evidence);
+  void UpdateInverseVariance();
   void Colour(const cv::Mat& bgr, Evidence* evidence);
 
   Options options_;
@@ -138,6 +142,14 @@ class EvidenceExtractor {
   cv::Mat holes_;       // CV_8UC1
   cv::Mat core_;        // CV_8UC1, the silhouette eroded (RefineOutline)
   cv::Mat contrast_;    // CV_32FC1, squared colour difference from the background, noise units
+  cv::Mat columns_;     // CV_32FC1, squared distances along columns (Distances)
+  std::vector<float> line_;        // one column of the mask (Distances)
+  std::vector<int> envelope_v_;    // lower envelope of parabolas: their apexes
+  std::vector<float> envelope_z_;  // ... and the boundaries between them
+  cv::Mat inverse_variance_;       // CV_32FC3, 1 / sigma^2 of the background
+  std::vector<float> reciprocal_;  // 1 / n, n = 0 .. 765 (0 for 0), for the colour
+  std::vector<float> sigmoid_;     // the soft foreground's logistic, tabulated
+  int weak_count_ = 0;             // pixels over weak_sigmas this frame
   float gain_ = 1.0f;   // this frame's brightness compensation
   cv::Mat grad_x_;
   cv::Mat grad_y_;
