@@ -72,6 +72,107 @@ void LowerEnvelope(const float* f, int stride_f, int n, float* d, int stride_d, 
   }
 }
 
+// Sets every element of a CV_32FC1 image (cv::Mat::setTo allocates).
+void Fill(cv::Mat* image, float value) {
+  for (int y = 0; y < image->rows; ++y) {
+    float* row = image->ptr<float>(y);
+    std::fill(row, row + image->cols, value);
+  }
+}
+
+// Union-find root of provisional label `l`, halving the path on the way.
+int Root(std::vector<int>& parent, int l) {
+  while (parent[static_cast<size_t>(l)] != l) {
+    parent[static_cast<size_t>(l)] = parent[static_cast<size_t>(parent[static_cast<size_t>(l)])];
+    l = parent[static_cast<size_t>(l)];
+  }
+  return l;
+}
+
+}  // namespace
+
+int EvidenceExtractor::Label(const cv::Mat& mask, int connectivity, cv::Mat* labels) {
+  // Two passes: provisional labels with their equivalences (union-find),
+  // then consecutive final labels and the statistics. Everything lives in
+  // buffers sized for the worst case once, so labelling allocates nothing.
+  std::vector<int>& parent = label_parent_;
+  parent.clear();
+  parent.push_back(0);
+  for (int y = 0; y < mask.rows; ++y) {
+    const uint8_t* in = mask.ptr<uint8_t>(y);
+    int* out = labels->ptr<int>(y);
+    const int* up = y > 0 ? labels->ptr<int>(y - 1) : nullptr;
+    for (int x = 0; x < mask.cols; ++x) {
+      if (in[x] == 0) {
+        out[x] = 0;
+        continue;
+      }
+      int label = x > 0 ? out[x - 1] : 0;
+      auto join = [&](int other) {
+        if (other == 0) return;
+        if (label == 0) {
+          label = other;
+          return;
+        }
+        const int a = Root(parent, label), b = Root(parent, other);
+        if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+      };
+      if (up != nullptr) {
+        join(up[x]);
+        if (connectivity == 8) {
+          if (x > 0) join(up[x - 1]);
+          if (x + 1 < mask.cols) join(up[x + 1]);
+        }
+      }
+      if (label == 0) {
+        label = static_cast<int>(parent.size());
+        parent.push_back(label);
+      }
+      out[x] = label;
+    }
+  }
+  std::vector<int>& final_label = label_final_;
+  final_label.assign(parent.size(), 0);
+  int count = 1;
+  for (size_t l = 1; l < parent.size(); ++l) {
+    const int root = Root(parent, static_cast<int>(l));
+    if (root == static_cast<int>(l)) final_label[l] = count++;
+  }
+  for (size_t l = 1; l < parent.size(); ++l) {
+    final_label[l] = final_label[static_cast<size_t>(Root(parent, static_cast<int>(l)))];
+  }
+  for (int l = 0; l < count; ++l) {
+    int* row = stats_.ptr<int>(l);
+    row[cv::CC_STAT_LEFT] = mask.cols;
+    row[cv::CC_STAT_TOP] = mask.rows;
+    row[cv::CC_STAT_WIDTH] = -1;  // the right column until the end
+    row[cv::CC_STAT_HEIGHT] = -1;  // the bottom row until the end
+    row[cv::CC_STAT_AREA] = 0;
+  }
+  for (int y = 0; y < mask.rows; ++y) {
+    int* out = labels->ptr<int>(y);
+    for (int x = 0; x < mask.cols; ++x) {
+      if (out[x] == 0) continue;
+      const int l = final_label[static_cast<size_t>(out[x])];
+      out[x] = l;
+      int* row = stats_.ptr<int>(l);
+      row[cv::CC_STAT_LEFT] = std::min(row[cv::CC_STAT_LEFT], x);
+      row[cv::CC_STAT_TOP] = std::min(row[cv::CC_STAT_TOP], y);
+      row[cv::CC_STAT_WIDTH] = std::max(row[cv::CC_STAT_WIDTH], x);
+      row[cv::CC_STAT_HEIGHT] = std::max(row[cv::CC_STAT_HEIGHT], y);
+      ++row[cv::CC_STAT_AREA];
+    }
+  }
+  for (int l = 1; l < count; ++l) {
+    int* row = stats_.ptr<int>(l);
+    row[cv::CC_STAT_WIDTH] = row[cv::CC_STAT_WIDTH] - row[cv::CC_STAT_LEFT] + 1;
+    row[cv::CC_STAT_HEIGHT] = row[cv::CC_STAT_HEIGHT] - row[cv::CC_STAT_TOP] + 1;
+  }
+  return count;
+}
+
+namespace {
+
 }  // namespace
 
 void EvidenceOptions::Check() const {
@@ -238,8 +339,31 @@ void EvidenceExtractor::RefineOutline(const cv::Mat& bgr, const cv::Rect& box, c
   const cv::Rect roi = cv::Rect(box.x - r - 1, box.y - r - 1, box.width + 2 * r + 2,
                                 box.height + 2 * r + 2) & all;
   // Core: the silhouette eroded kCoreDepth times; the band is the rest.
-  cv::erode((*silhouette)(roi), core_(roi), cv::Mat(), cv::Point(-1, -1), kCoreDepth,
-            cv::BORDER_CONSTANT, cv::Scalar(0));
+  // (kCoreDepth erosions by 3x3 = all of the (2 kCoreDepth + 1)^2 window is
+  // silhouette: a minimum along rows, then along columns; off the image is not.)
+  for (int y = roi.y; y < roi.y + roi.height; ++y) {
+    const uint8_t* in = silhouette->ptr<uint8_t>(y);
+    uint8_t* out = holes_.ptr<uint8_t>(y);
+    for (int x = roi.x; x < roi.x + roi.width; ++x) {
+      uint8_t m = 255;
+      for (int dx = -kCoreDepth; dx <= kCoreDepth; ++dx) {
+        const int xx = x + dx;
+        m = std::min<uint8_t>(m, xx < 0 || xx >= bgr.cols ? 0 : in[xx]);
+      }
+      out[x] = m;
+    }
+  }
+  for (int y = roi.y; y < roi.y + roi.height; ++y) {
+    uint8_t* out = core_.ptr<uint8_t>(y);
+    for (int x = roi.x; x < roi.x + roi.width; ++x) {
+      uint8_t m = 255;
+      for (int dy = -kCoreDepth; dy <= kCoreDepth; ++dy) {
+        const int yy = y + dy;
+        m = std::min<uint8_t>(m, yy < roi.y || yy >= roi.y + roi.height ? 0 : holes_.ptr<uint8_t>(yy)[x]);
+      }
+      out[x] = m;
+    }
+  }
   const float gain = gain_;
   for (int y = box.y; y < box.y + box.height; ++y) {
     uint8_t* out = silhouette->ptr<uint8_t>(y);
@@ -294,7 +418,7 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
   const int rows = weak_.rows, cols = weak_.cols;
   const double pixels = static_cast<double>(rows) * cols;
   const int count =
-      cv::connectedComponentsWithStats(weak_, labels_, stats_, centroids_, 8, CV_32S);
+      Label(weak_, 8, &labels_);
   // keep_ holds, per label: [has strong seed, overlap with the previous silhouette].
   keep_.assign(static_cast<size_t>(2 * count), 0);
   for (int y = 0; y < rows; ++y) {
@@ -382,7 +506,7 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
     // Pieces the refinement cut off without a seed of their own were
     // compression speckle joined to the athlete by its halo.
     cv::Mat piece_labels = labels_(box);
-    const int pieces = cv::connectedComponents(silhouette(box), piece_labels, 8, CV_32S);
+    const int pieces = Label(silhouette(box), 8, &piece_labels);
     keep_.assign(static_cast<size_t>(pieces), 0);
     for (int y = 0; y < box.height; ++y) {
       const int* lab = piece_labels.ptr<int>(y);
@@ -415,23 +539,27 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
   }
 
   // Fill holes: background not connected to the outside, up to a size; all
-  // of them lie in the silhouette's box (worked on with a one-pixel frame).
+  // of them lie in the silhouette's box.
   if (area > 0 && options_.max_hole_fraction > 0.0f) {
     const cv::Rect box(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
-    cv::Mat framed = fill_(cv::Rect(0, 0, box.width + 2, box.height + 2));
-    framed.setTo(0);
-    silhouette(box).copyTo(framed(cv::Rect(1, 1, box.width, box.height)));
-    cv::floodFill(framed, cv::Point(0, 0), cv::Scalar(128), nullptr, cv::Scalar(), cv::Scalar(), 4);
+    // Components of the non-silhouette pixels of the box (4-connected);
+    // those that touch the box's edge are outside, the others are holes.
     cv::Mat holes = holes_(cv::Rect(0, 0, box.width, box.height));
-    cv::compare(framed(cv::Rect(1, 1, box.width, box.height)), 0, holes, cv::CMP_EQ);
+    for (int y = 0; y < box.height; ++y) {
+      const uint8_t* in = silhouette.ptr<uint8_t>(y + box.y) + box.x;
+      uint8_t* out = holes.ptr<uint8_t>(y);
+      for (int x = 0; x < box.width; ++x) out[x] = in[x] == 0 ? 255 : 0;
+    }
     cv::Mat hole_labels = labels_(cv::Rect(0, 0, box.width, box.height));
-    const int hole_count =
-        cv::connectedComponentsWithStats(holes, hole_labels, stats_, centroids_, 4, CV_32S);
+    const int hole_count = Label(holes, 4, &hole_labels);
     const int max_hole = static_cast<int>(options_.max_hole_fraction * area);
     for (int l = 1; l < hole_count; ++l) {
       if (stats_.at<int>(l, cv::CC_STAT_AREA) > max_hole) continue;
       const cv::Rect r(stats_.at<int>(l, cv::CC_STAT_LEFT), stats_.at<int>(l, cv::CC_STAT_TOP),
                        stats_.at<int>(l, cv::CC_STAT_WIDTH), stats_.at<int>(l, cv::CC_STAT_HEIGHT));
+      if (r.x == 0 || r.y == 0 || r.x + r.width == box.width || r.y + r.height == box.height) {
+        continue;  // open to the outside
+      }
       for (int y = r.y; y < r.y + r.height; ++y) {
         const int* lab = hole_labels.ptr<int>(y);
         uint8_t* out = silhouette.ptr<uint8_t>(y + box.y) + box.x;
@@ -452,6 +580,27 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
   has_previous_ = area > 0;
 }
 
+void EvidenceExtractor::Gradients(const cv::Mat& intensity) {
+  // 3x3 Sobel over 8 (so a unit step gives 1), borders reflected without
+  // repeating the edge pixel (OpenCV's BORDER_REFLECT_101).
+  const int rows = intensity.rows, cols = intensity.cols;
+  auto reflect = [](int i, int n) { return i < 0 ? std::min(1, n - 1) : (i >= n ? std::max(n - 2, 0) : i); };
+  for (int y = 0; y < rows; ++y) {
+    const float* up = intensity.ptr<float>(reflect(y - 1, rows));
+    const float* mid = intensity.ptr<float>(y);
+    const float* down = intensity.ptr<float>(reflect(y + 1, rows));
+    float* gx = grad_x_.ptr<float>(y);
+    float* gy = grad_y_.ptr<float>(y);
+    auto at = [&](int x, int l, int r) {
+      gx[x] = 0.125f * ((up[r] - up[l]) + 2.0f * (mid[r] - mid[l]) + (down[r] - down[l]));
+      gy[x] = 0.125f * ((down[l] - up[l]) + 2.0f * (down[x] - up[x]) + (down[r] - up[r]));
+    };
+    at(0, reflect(-1, cols), reflect(1, cols));
+    for (int x = 1; x + 1 < cols; ++x) at(x, x - 1, x + 1);
+    if (cols > 1) at(cols - 1, reflect(cols - 2, cols), reflect(cols, cols));
+  }
+}
+
 void EvidenceExtractor::Distances(Evidence* evidence) {
   // Exact Euclidean distances, separable: squared distances along columns,
   // then the lower envelope along rows. Only the silhouette's box has
@@ -463,9 +612,9 @@ void EvidenceExtractor::Distances(Evidence* evidence) {
   const cv::Rect box = evidence->status.athlete_box;
   cv::Mat& outside = evidence->distance_outside;
   cv::Mat& inside = evidence->distance_inside;
-  inside.setTo(0.0f);
+  Fill(&inside, 0.0f);
   if (box.area() == 0) {
-    outside.setTo(static_cast<float>(rows + cols));
+    Fill(&outside, static_cast<float>(rows + cols));
     return;
   }
   int* v = envelope_v_.data();
@@ -575,8 +724,17 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
   Ensure(&weak_, size, CV_8UC1);
   Ensure(&inverse_, size, CV_8UC1);
   Ensure(&core_, size, CV_8UC1);
+  Ensure(&grad_x_, size, CV_32FC1);
+  Ensure(&grad_y_, size, CV_32FC1);
   Ensure(&holes_, size, CV_8UC1);
   Ensure(&labels_, size, CV_32SC1);
+  // At most one provisional label per two pixels (4-connected, a checkerboard).
+  const size_t max_labels = static_cast<size_t>(size.area()) / 2 + 2;
+  if (label_parent_.capacity() < max_labels) {
+    label_parent_.reserve(max_labels);
+    label_final_.reserve(max_labels);
+    stats_.create(static_cast<int>(max_labels), 5, CV_32SC1);
+  }
   Ensure(&columns_, size, CV_32FC1);
   const size_t longest = static_cast<size_t>(std::max(size.width, size.height)) + 2;
   if (line_.size() < longest) {
@@ -585,7 +743,6 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
     envelope_z_.resize(longest + 1);
   }
   Ensure(&contrast_, size, CV_32FC1);
-  Ensure(&fill_, cv::Size(size.width + 2, size.height + 2), CV_8UC1);
   FrameStatus& status = evidence->status;
   status = FrameStatus();
 
@@ -615,8 +772,7 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
 
   Distances(evidence);
 
-  cv::Sobel(evidence->intensity, grad_x_, CV_32F, 1, 0, 3, 0.125);
-  cv::Sobel(evidence->intensity, grad_y_, CV_32F, 0, 1, 3, 0.125);
+  Gradients(evidence->intensity);
   cv::cartToPolar(grad_x_, grad_y_, evidence->gradient_magnitude, evidence->gradient_orientation);
 
   EstimateCamera(bgr, evidence);

@@ -122,6 +122,11 @@ class EvidenceExtractor {
   void EstimateCamera(const cv::Mat& bgr, Evidence* evidence);
   void Distances(Evidence* evidence);
   void UpdateInverseVariance();
+  void Gradients(const cv::Mat& intensity);
+  // Labels the connected components of `mask` (4- or 8-connected) into
+  // `labels` (CV_32SC1, its size) from 1 and their statistics into stats_
+  // (rows as cv::connectedComponentsWithStats); returns the labels + 1.
+  int Label(const cv::Mat& mask, int connectivity, cv::Mat* labels);
   void Colour(const cv::Mat& bgr, Evidence* evidence);
 
   Options options_;
@@ -134,12 +139,10 @@ class EvidenceExtractor {
   cv::Mat weak_;        // CV_8UC1 candidates
   cv::Mat labels_;      // CV_32SC1
   cv::Mat stats_;
-  cv::Mat centroids_;
-  cv::Mat fill_;        // hole filling, one pixel larger on each side
   cv::Mat previous_;    // previous silhouette
   cv::Mat inverse_;     // complement of the silhouette
   cv::Mat background_intensity_;  // CV_32FC1, (B + G + R) / 3 / 255 of the background
-  cv::Mat holes_;       // CV_8UC1
+  cv::Mat holes_;       // CV_8UC1, hole filling (and the refinement's scratch)
   cv::Mat core_;        // CV_8UC1, the silhouette eroded (RefineOutline)
   cv::Mat contrast_;    // CV_32FC1, squared colour difference from the background, noise units
   cv::Mat columns_;     // CV_32FC1, squared distances along columns (Distances)
@@ -147,6 +150,8 @@ class EvidenceExtractor {
   std::vector<int> envelope_v_;    // lower envelope of parabolas: their apexes
   std::vector<float> envelope_z_;  // ... and the boundaries between them
   cv::Mat inverse_variance_;       // CV_32FC3, 1 / sigma^2 of the background
+  std::vector<int> label_parent_;  // Label(): provisional labels' union-find
+  std::vector<int> label_final_;   // ... and their final labels
   std::vector<float> reciprocal_;  // 1 / n, n = 0 .. 765 (0 for 0), for the colour
   std::vector<float> sigmoid_;     // the soft foreground's logistic, tabulated
   int weak_count_ = 0;             // pixels over weak_sigmas this frame
