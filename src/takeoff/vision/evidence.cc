@@ -72,6 +72,50 @@ void LowerEnvelope(const float* f, int stride_f, int n, float* d, int stride_d, 
   }
 }
 
+// One row of Colour(): hue, saturation and intensity of the B, G, R planes.
+// Branch-free (selects), a loop of its own so that the compiler vectorises it.
+void ColourRow(const float* __restrict pb, const float* __restrict pg, const float* __restrict pr,
+               int cols, float* __restrict h, float* __restrict s, float* __restrict i) {
+  constexpr float kSixth = 2.0f * std::numbers::pi_v<float> / 6.0f;
+  for (int x = 0; x < cols; ++x) {
+    const float b = pb[x], g = pg[x], r = pr[x];
+    const float sum = b + g + r;
+    const float hi_gr = g > r ? g : r, lo_gr = g < r ? g : r;
+    const float hi = b > hi_gr ? b : hi_gr;
+    const float lo = b < lo_gr ? b : lo_gr;
+    const float range = hi - lo;
+    i[x] = sum * (1.0f / (3.0f * 255.0f));
+    // Divisions outside the selects, so that the loop has no branches.
+    const float saturation = 1.0f - 3.0f * lo / (sum > 1.0f ? sum : 1.0f);
+    s[x] = sum > 0.0f ? saturation : 0.0f;
+    const float inverse_range = 1.0f / (range > 1.0f ? range : 1.0f);
+    const float per_range = range > 0.0f ? inverse_range : 0.0f;  // greys: hue 0
+    float hue_r = (g - b) * per_range;
+    hue_r = hue_r < 0.0f ? hue_r + 6.0f : hue_r;
+    const float hue_g = (b - r) * per_range + 2.0f;
+    const float hue_b = (r - g) * per_range + 4.0f;
+    const float hue_gb = hi == g ? hue_g : hue_b;
+    h[x] = (hi == r ? hue_r : hue_gb) * kSixth;
+  }
+}
+
+// One row of ForegroundScores(): the squared difference from the background
+// in noise units (`contrast`) and in levels.
+void ContrastRow(const float* __restrict vb, const float* __restrict vg,
+                 const float* __restrict vr, const float* __restrict mb,
+                 const float* __restrict mg, const float* __restrict mr,
+                 const float* __restrict wb, const float* __restrict wg,
+                 const float* __restrict wr, float gain, int cols, float* __restrict contrast,
+                 float* __restrict levels) {
+  for (int x = 0; x < cols; ++x) {
+    const float db = vb[x] - gain * mb[x];
+    const float dg = vg[x] - gain * mg[x];
+    const float dr = vr[x] - gain * mr[x];
+    contrast[x] = db * db * wb[x] + dg * dg * wg[x] + dr * dr * wr[x];
+    levels[x] = db * db + dg * dg + dr * dr;
+  }
+}
+
 // Sets every element of a CV_32FC1 image (cv::Mat::setTo allocates).
 void Fill(cv::Mat* image, float value) {
   for (int y = 0; y < image->rows; ++y) {
@@ -220,9 +264,6 @@ EvidenceExtractor::EvidenceExtractor(const BackgroundModel& background, const Op
              0, cv::INTER_AREA);
   cv::createHanningWindow(window_, background_grey_small_.size(), CV_32F);
   UpdateInverseVariance();
-  reciprocal_.resize(3 * 255 + 1);
-  reciprocal_[0] = 0.0f;
-  for (size_t n = 1; n < reciprocal_.size(); ++n) reciprocal_[n] = 1.0f / static_cast<float>(n);
   const int entries = static_cast<int>(2 * kSigmoidRange * kSigmoidSteps) + 1;
   sigmoid_.resize(static_cast<size_t>(entries));
   for (int i = 0; i < entries; ++i) {
@@ -237,78 +278,70 @@ void EvidenceExtractor::Reset() { has_previous_ = false; }
 void EvidenceExtractor::UpdateInverseVariance() {
   cv::multiply(background_.sigma(), background_.sigma(), inverse_variance_);
   cv::divide(1.0, inverse_variance_, inverse_variance_);
+  cv::split(inverse_variance_, inverse_variance_planes_);
+  cv::split(background_.mean(), mean_planes_);
 }
 
 void EvidenceExtractor::Colour(const cv::Mat& bgr, Evidence* evidence) {
-  constexpr float kSixth = 2.0f * std::numbers::pi_v<float> / 6.0f;
-  const float* inverse = reciprocal_.data();  // 1 / n for n = 0 .. 765 (0 for n = 0)
+  // Over float planes, row by row (ColourRow vectorises).
+  cv::split(bgr, planes_);
+  for (int c = 0; c < 3; ++c) planes_[c].convertTo(float_planes_[c], CV_32F);
   for (int y = 0; y < bgr.rows; ++y) {
-    const uint8_t* in = bgr.ptr<uint8_t>(y);
-    float* h = evidence->hue.ptr<float>(y);
-    float* s = evidence->saturation.ptr<float>(y);
-    float* i = evidence->intensity.ptr<float>(y);
-    for (int x = 0; x < bgr.cols; ++x) {
-      const int b = in[3 * x], g = in[3 * x + 1], r = in[3 * x + 2];
-      const int sum = b + g + r;
-      const int hi = std::max({b, g, r});
-      const int lo = std::min({b, g, r});
-      i[x] = static_cast<float>(sum) * (1.0f / (3.0f * 255.0f));
-      s[x] = sum > 0 ? 1.0f - 3.0f * static_cast<float>(lo) * inverse[sum] : 0.0f;
-      const float per_range = inverse[hi - lo];  // 0 for greys: hue 0
-      float hue;
-      if (hi == r) {
-        hue = static_cast<float>(g - b) * per_range;
-        if (hue < 0.0f) hue += 6.0f;
-      } else if (hi == g) {
-        hue = static_cast<float>(b - r) * per_range + 2.0f;
-      } else {
-        hue = static_cast<float>(r - g) * per_range + 4.0f;
-      }
-      h[x] = hue * kSixth;
-    }
+    const float* __restrict pb = float_planes_[0].ptr<float>(y);
+    const float* __restrict pg = float_planes_[1].ptr<float>(y);
+    const float* __restrict pr = float_planes_[2].ptr<float>(y);
+    float* __restrict h = evidence->hue.ptr<float>(y);
+    float* __restrict s = evidence->saturation.ptr<float>(y);
+    float* __restrict i = evidence->intensity.ptr<float>(y);
+    ColourRow(pb, pg, pr, bgr.cols, h, s, i);
   }
 }
 
-void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidence* evidence) {
+void EvidenceExtractor::ForegroundScores(float gain, Evidence* evidence) {
+  // Works on the planes (Colour() split the frame): a first loop without
+  // branches over a row (vectorised) gives the squared difference in noise
+  // units and in levels; a second applies the shadow test where the first
+  // found a difference, and the thresholds.
   const float weak2 = options_.weak_sigmas * options_.weak_sigmas;
   const float strong2 = options_.strong_sigmas * options_.strong_sigmas;
   const float chroma2 = options_.shadow_chroma_sigmas * options_.shadow_chroma_sigmas;
   const float lo = options_.shadow_min_ratio, hi = options_.shadow_max_ratio;
   const float seed2 = options_.min_seed_contrast * options_.min_seed_contrast;
+  const int cols = strong_.cols;
+  float* __restrict levels = row_levels_.data();
   int weak_count = 0;
-  for (int y = 0; y < bgr.rows; ++y) {
-    const uint8_t* in = bgr.ptr<uint8_t>(y);
-    const float* mean = background_.mean().ptr<float>(y);
-    const float* inverse_variance = inverse_variance_.ptr<float>(y);
+  for (int y = 0; y < strong_.rows; ++y) {
+    const float* __restrict vb = float_planes_[0].ptr<float>(y);
+    const float* __restrict vg = float_planes_[1].ptr<float>(y);
+    const float* __restrict vr = float_planes_[2].ptr<float>(y);
+    const float* __restrict mb = mean_planes_[0].ptr<float>(y);
+    const float* __restrict mg = mean_planes_[1].ptr<float>(y);
+    const float* __restrict mr = mean_planes_[2].ptr<float>(y);
+    const float* __restrict wb = inverse_variance_planes_[0].ptr<float>(y);
+    const float* __restrict wg = inverse_variance_planes_[1].ptr<float>(y);
+    const float* __restrict wr = inverse_variance_planes_[2].ptr<float>(y);
+    float* __restrict contrast = contrast_.ptr<float>(y);
+    ContrastRow(vb, vg, vr, mb, mg, mr, wb, wg, wr, gain, cols, contrast, levels);
     float* prob = evidence->foreground.ptr<float>(y);
     uint8_t* strong = strong_.ptr<uint8_t>(y);
     uint8_t* weak = weak_.ptr<uint8_t>(y);
-    float* contrast = contrast_.ptr<float>(y);
-    for (int x = 0; x < bgr.cols; ++x) {
-      float d2 = 0.0f, levels2 = 0.0f, v[3], m[3], w[3];
-      float sbb = 0.0f, sib = 0.0f, sum_v = 0.0f, sum_m = 0.0f;
-      for (int c = 0; c < 3; ++c) {
-        v[c] = in[3 * x + c];
-        m[c] = gain * mean[3 * x + c];
-        w[c] = inverse_variance[3 * x + c];
-        const float d = v[c] - m[c];
-        d2 += d * d * w[c];
-        levels2 += d * d;
-        sbb += w[c] * m[c] * m[c];
-        sib += w[c] * v[c] * m[c];
-        sum_v += v[c];
-        sum_m += m[c];
-      }
-      contrast[x] = d2;
-      if (d2 > weak2 && sum_m > 0.0f) {
+    for (int x = 0; x < cols; ++x) {
+      float d2 = contrast[x];
+      if (d2 > weak2) {
         // Shadow: darker by a ratio in [lo, hi] with the background's
         // colour, frame = a * background to within the noise (two degrees of
         // freedom left). An extra grey offset (frame = a * bg + b) leaves
         // one, and then any darker, similar-hued clothing passes as shadow:
         // on the dev set it cost more than having no shadow test at all.
-        const float ratio = sum_v / sum_m;
-        if (ratio >= lo && ratio <= hi && sbb > 1e-6f) {
-          const float a = sib / sbb;
+        const float v[3] = {vb[x], vg[x], vr[x]};
+        const float m[3] = {gain * mb[x], gain * mg[x], gain * mr[x]};
+        const float w[3] = {wb[x], wg[x], wr[x]};
+        const float sum_v = v[0] + v[1] + v[2], sum_m = m[0] + m[1] + m[2];
+        const float ratio = sum_m > 0.0f ? sum_v / sum_m : 0.0f;
+        if (ratio >= lo && ratio <= hi) {
+          const float sbb = w[0] * m[0] * m[0] + w[1] * m[1] * m[1] + w[2] * m[2] * m[2];
+          const float sib = w[0] * v[0] * m[0] + w[1] * v[1] * m[1] + w[2] * v[2] * m[2];
+          const float a = sbb > 1e-6f ? sib / sbb : 0.0f;
           float r2 = 0.0f;
           for (int c = 0; c < 3; ++c) {
             const float d = v[c] - a * m[c];
@@ -327,7 +360,7 @@ void EvidenceExtractor::ForegroundScores(const cv::Mat& bgr, float gain, Evidenc
                            : sigmoid_[static_cast<int>((t + kSigmoidRange) * kSigmoidSteps + 0.5f)]);
       weak[x] = d2 > weak2 ? 255 : 0;
       weak_count += d2 > weak2 ? 1 : 0;
-      strong[x] = d2 > strong2 && levels2 > seed2 ? 255 : 0;
+      strong[x] = d2 > strong2 && levels[x] > seed2 ? 255 : 0;
     }
   }
   weak_count_ = weak_count;
@@ -724,6 +757,9 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
   Ensure(&weak_, size, CV_8UC1);
   Ensure(&inverse_, size, CV_8UC1);
   Ensure(&core_, size, CV_8UC1);
+  row_levels_.resize(static_cast<size_t>(size.width));
+  for (cv::Mat& plane : planes_) Ensure(&plane, size, CV_8UC1);
+  for (cv::Mat& plane : float_planes_) Ensure(&plane, size, CV_32FC1);
   Ensure(&grad_x_, size, CV_32FC1);
   Ensure(&grad_y_, size, CV_32FC1);
   Ensure(&holes_, size, CV_8UC1);
@@ -767,7 +803,7 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
   status.lighting_change = std::abs(ratio - 1.0f) > options_.max_brightness_change;
 
   gain_ = options_.compensate_gain ? ratio : 1.0f;
-  ForegroundScores(bgr, gain_, evidence);
+  ForegroundScores(gain_, evidence);
   SelectAthlete(bgr, evidence);
 
   Distances(evidence);

@@ -116,7 +116,7 @@ class EvidenceExtractor {
   const BackgroundModel& background() const { return background_; }
 
  private:
-  void ForegroundScores(const cv::Mat& bgr, float gain, Evidence* evidence);
+  void ForegroundScores(float gain, Evidence* evidence);
   void SelectAthlete(const cv::Mat& bgr, Evidence* evidence);
   void RefineOutline(const cv::Mat& bgr, const cv::Rect& box, cv::Mat* silhouette);
   void EstimateCamera(const cv::Mat& bgr, Evidence* evidence);
@@ -152,7 +152,11 @@ class EvidenceExtractor {
   cv::Mat inverse_variance_;       // CV_32FC3, 1 / sigma^2 of the background
   std::vector<int> label_parent_;  // Label(): provisional labels' union-find
   std::vector<int> label_final_;   // ... and their final labels
-  std::vector<float> reciprocal_;  // 1 / n, n = 0 .. 765 (0 for 0), for the colour
+  cv::Mat planes_[3];              // the frame's B, G and R planes
+  cv::Mat float_planes_[3];        // ... as CV_32FC1
+  cv::Mat mean_planes_[3];         // the background's mean, per plane
+  cv::Mat inverse_variance_planes_[3];  // ... and 1 / sigma^2
+  std::vector<float> row_levels_;  // one row's squared difference in levels
   std::vector<float> sigmoid_;     // the soft foreground's logistic, tabulated
   int weak_count_ = 0;             // pixels over weak_sigmas this frame
   float gain_ = 1.0f;   // this frame's brightness compensation
