@@ -35,10 +35,10 @@ struct LabelledSequence {
 // Options of TrainRecognizer().
 struct TrainingOptions {
   FeatureOptions features;
-  int crouch_states = 2;       // states of the crouch sub-model; >= 1
+  int crouch_states = 3;       // states of the crouch sub-model; >= 1
   int takeoff_states = 2;      // >= 1
   int flight_states = 3;       // per skill, before any hand support; >= 1
-  int landing_states = 2;      // >= 1
+  int landing_states = 4;      // >= 1
   int components = 3;          // mixture components of a phase state; >= 1
   int flight_components = 2;   // of a skill's flight state; >= 1
   int generic_components = 4;  // of a generic flight state; >= 1
