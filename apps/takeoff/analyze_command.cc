@@ -1,6 +1,8 @@
-// `takeoff analyze`: video in, analysis.json out (docs/tracking.md). Maps the
-// flags to pipeline::VideoAnalysisOptions, runs pipeline::AnalyzeVideo and
-// writes DIR/analysis.json atomically.
+// `takeoff analyze`: video in, analysis.json and the coach's outputs out
+// (docs/tracking.md, docs/report.md). Maps the flags to
+// pipeline::VideoAnalysisOptions, runs pipeline::AnalyzeVideo, writes
+// DIR/analysis.json atomically, then report::WriteCoachOutputs (overlay.mp4,
+// report.html, frames.csv, keypoints.trc, skeleton.bvh, history log).
 
 #include <cstdio>
 #include <filesystem>
@@ -12,7 +14,10 @@
 #include "takeoff/io/analysis_file.h"
 #include "takeoff/io/camera_file.h"
 #include "takeoff/io/names.h"
+#include "takeoff/core/progress.h"
 #include "takeoff/pipeline/video_analysis.h"
+#include "takeoff/report/coach_outputs.h"
+#include "takeoff/report/history.h"
 
 namespace takeoff::app {
 namespace {
@@ -30,6 +35,10 @@ struct AnalyzeFlags {
   int particles = 0;  // 0: default
   int layers = -1;    // -1: default
   uint64_t seed = 1;
+  std::string athlete_name = "athlete";
+  std::string db;  // "": report::DefaultHistoryPath()
+  bool no_history = false;
+  bool no_report = false;
 };
 
 int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
@@ -48,6 +57,10 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
   if (flags.layers >= 0) options.tracker.filter.num_layers = flags.layers;
   options.progress = !global.quiet;
   options.Check();
+  report::CoachOutputOptions coach;
+  coach.athlete_name = flags.athlete_name;
+  if (!flags.no_history) coach.history_db = flags.db.empty() ? report::DefaultHistoryPath() : flags.db;
+  coach.Check();
 
   std::error_code error;
   std::filesystem::create_directories(flags.out, error);
@@ -60,6 +73,13 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
   if (!global.quiet) {
     std::fprintf(stderr, "takeoff analyze: %s; wrote %s\n", result.summary.message.c_str(), path.c_str());
   }
+  if (flags.no_report) return 0;
+  ProgressBar bar("report", result.analysis.video.frames, !global.quiet);
+  coach.progress = [&bar](int64_t done, int64_t) { bar.Update(done); };
+  const report::CoachOutputSummary summary =
+      report::WriteCoachOutputs(result.analysis, flags.video, flags.out, coach);
+  bar.Finish();
+  if (!global.quiet) std::fprintf(stderr, "takeoff analyze: %s\n", summary.message.c_str());
   return 0;
 }
 
@@ -88,6 +108,12 @@ Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global) {
   app->add_option("--layers", flags->layers, "Annealed refinement layers (default 1)")
       ->check(CLI::Range(0, 10));
   app->add_option("--seed", flags->seed, "Random seed of the particle filter");
+  app->add_option("--athlete-name", flags->athlete_name, "The athlete's name (report and history)");
+  app->add_option("--db", flags->db,
+                  "History database (default $TAKEOFF_HISTORY_DB or ~/.local/share/takeoff/history.db)");
+  app->add_flag("--no-history", flags->no_history, "Do not log the analysis to the history");
+  app->add_flag("--no-report", flags->no_report,
+                "Write analysis.json only (no overlay, report, CSV, exports or history)");
   return {app, [flags, &global] { return RunAnalyze(*flags, global); }};
 }
 

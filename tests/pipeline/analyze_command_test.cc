@@ -55,8 +55,14 @@ TEST(AnalyzeCommand, TracksAStraightJump) {
   ProgramRun run = Takeoff(dir, "--quiet synth --skill straight_jump --seed 77 --no-masks --out " + Quote(clip));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   run = Takeoff(dir, "--quiet analyze " + Quote(clip + "/clip.mp4") + " --camera " +
-                         Quote(clip + "/camera.json") + " --out " + Quote(dir.File("out")));
+                         Quote(clip + "/camera.json") + " --out " + Quote(dir.File("out")) +
+                         " --db " + Quote(dir.File("history.db")));
   ASSERT_EQ(run.exit_code, 0) << run.err;
+  // The coach's outputs come with the analysis.
+  for (const char* name : {"overlay.mp4", "report.html", "frames.csv", "keypoints.trc", "skeleton.bvh"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.File(std::string("out/") + name))) << name;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir.File("history.db")));
   const io::AnalysisFile truth = io::ReadAnalysisFile(clip + "/truth.json");
   const io::AnalysisFile result = io::ReadAnalysisFile(dir.File("out/analysis.json"));
   EXPECT_EQ(result.format, io::AnalysisFormat::kAnalysis);
@@ -91,7 +97,7 @@ TEST(AnalyzeCommand, AnEmptySceneIsAClearErrorAndWritesNothing) {
     cv::imwrite(dir.File("frames") + name, frame);
   }
   const ProgramRun run = Takeoff(dir, "--quiet analyze " + Quote(dir.File("frames/%04d.png")) +
-                                          " --out " + Quote(dir.File("out")));
+                                          " --out " + Quote(dir.File("out")) + " --no-history");
   EXPECT_EQ(run.exit_code, 3) << run.err;
   EXPECT_EQ(Lines(run.err), 1) << run.err;
   EXPECT_NE(run.err.find("no athlete"), std::string::npos) << run.err;
