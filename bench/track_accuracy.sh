@@ -26,7 +26,7 @@ analyze_all() {
     local extra=()
     if [[ ${SILHOUETTES:-0} == 1 ]]; then extra=(--silhouettes "$clip/masks"); fi
     mkdir -p "$result/$name"
-    if ! "$bin" --quiet analyze "$clip/clip.mp4" --camera "$clip/camera.json" --out "$result/$name" \
+    if ! "$bin" --quiet analyze "$clip/clip.mp4" --camera "$clip/camera.json" --out "$result/$name" --no-report \
         "${extra[@]}" "$@" 2>"$result/$name/stderr.txt"; then
       echo "  $name: $(cat "$result/$name/stderr.txt")"
     fi
