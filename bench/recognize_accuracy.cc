@@ -42,8 +42,8 @@ struct Boundary {
 struct Group {
   int truth_jumps = 0, correct = 0, substitutions = 0, deletions = 0, insertions = 0;
   std::map<std::string, std::map<std::string, int>> confusion;  // truth -> predicted -> count
-  std::vector<Boundary> boundaries = {{"start", {}}, {"push start", {}}, {"takeoff", {}},
-                                      {"landing", {}}, {"end", {}}};
+  std::vector<Boundary> boundaries = {
+      {"start", {}}, {"push start", {}}, {"takeoff", {}}, {"landing", {}}, {"end", {}}};
   int phase_frames = 0, phase_agree = 0;
 };
 
@@ -110,12 +110,16 @@ int main(int argc, char** argv) {
     } else if (clips.empty() && a[0] != '-') {
       clips = a;
     } else {
-      std::fprintf(stderr, "usage: recognize_accuracy [--model M] [--analysis-dir D] [--noise-m S] [--no-unknown-test] CLIPS\n");
+      std::fprintf(stderr,
+                   "usage: recognize_accuracy [--model M] [--analysis-dir D] [--noise-m S] "
+                   "[--no-unknown-test] CLIPS\n");
       return 2;
     }
   }
   if (clips.empty()) {
-    std::fprintf(stderr, "usage: recognize_accuracy [--model M] [--analysis-dir D] [--noise-m S] [--no-unknown-test] CLIPS\n");
+    std::fprintf(stderr,
+                 "usage: recognize_accuracy [--model M] [--analysis-dir D] [--noise-m S] "
+                 "[--no-unknown-test] CLIPS\n");
     return 2;
   }
   try {
@@ -142,7 +146,8 @@ int main(int argc, char** argv) {
     }
     std::sort(dirs.begin(), dirs.end());
     std::map<std::string, Group> groups;
-    std::printf("%-28s %-20s %-20s %5s %s\n", "clip", "truth", "recognised", "conf", "boundary errors (start push end)");
+    std::printf("%-28s %-20s %-20s %5s %s\n", "clip", "truth", "recognised", "conf",
+                "boundary errors (start push end)");
     for (const std::filesystem::path& dir : dirs) {
       const std::string name = dir.filename().string();
       const io::AnalysisFile truth = io::ReadAnalysisFile((dir / "truth.json").string());
@@ -163,7 +168,8 @@ int main(int argc, char** argv) {
         std::normal_distribution<double> noise(0.0, noise_m);
         for (io::FrameRecord& f : poses.frames) {
           if (f.keypoints_3d) {
-            for (Eigen::Vector3d& p : *f.keypoints_3d) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+            for (Eigen::Vector3d& p : *f.keypoints_3d)
+              p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
           }
           if (f.com) *f.com += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
           f.joint_angles_deg.clear();
@@ -203,23 +209,27 @@ int main(int argc, char** argv) {
         } else {
           ++g.substitutions;
         }
-        const int64_t t_push = FirstOf(truth, io::Phase::kTakeoff, tj.start_frame, tj.takeoff_frame);
+        const int64_t t_push =
+            FirstOf(truth, io::Phase::kTakeoff, tj.start_frame, tj.takeoff_frame);
         const int64_t r_push = FirstOf(out, io::Phase::kTakeoff, rj.start_frame, rj.takeoff_frame);
         const double e_start = static_cast<double>(rj.start_frame - tj.start_frame);
         const double e_end = static_cast<double>(rj.end_frame - tj.end_frame);
         g.boundaries[0].errors.push_back(e_start);
-        if (t_push >= 0 && r_push >= 0) g.boundaries[1].errors.push_back(static_cast<double>(r_push - t_push));
+        if (t_push >= 0 && r_push >= 0)
+          g.boundaries[1].errors.push_back(static_cast<double>(r_push - t_push));
         g.boundaries[2].errors.push_back(static_cast<double>(rj.takeoff_frame - tj.takeoff_frame));
         g.boundaries[3].errors.push_back(static_cast<double>(rj.landing_frame - tj.landing_frame));
         g.boundaries[4].errors.push_back(e_end);
-        std::printf("%-28s %-20s %-20s %5.2f %+4.0f %+4.0f %+4.0f\n", name.c_str(), ts.c_str(), rs.c_str(),
-                    rj.skill_confidence, e_start, t_push >= 0 && r_push >= 0 ? double(r_push - t_push) : NAN, e_end);
+        std::printf("%-28s %-20s %-20s %5.2f %+4.0f %+4.0f %+4.0f\n", name.c_str(), ts.c_str(),
+                    rs.c_str(), rj.skill_confidence, e_start,
+                    t_push >= 0 && r_push >= 0 ? double(r_push - t_push) : NAN, e_end);
       }
       for (size_t k = 0; k < out.jumps.size(); ++k) {
         if (!used[k]) {
           ++g.insertions;
           std::printf("%-28s %-20s %-20s %5.2f (inserted)\n", name.c_str(), "-",
-                      std::string(io::SkillName(out.jumps[k].skill)).c_str(), out.jumps[k].skill_confidence);
+                      std::string(io::SkillName(out.jumps[k].skill)).c_str(),
+                      out.jumps[k].skill_confidence);
         }
       }
       // Per-frame phase agreement over the frames both files have.

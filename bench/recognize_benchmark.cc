@@ -53,7 +53,8 @@ void BM_Emissions(benchmark::State& state) {
   const RecognizerModel& model = *ShippedModel();
   const std::vector<FeatureSeries> inputs = MakeFeatures();
   int i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(EmissionLogLikelihoods(model, inputs[i++ % kNumSeries]));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(EmissionLogLikelihoods(model, inputs[i++ % kNumSeries]));
   state.SetItemsProcessed(state.iterations() * kNumFrames);
 }
 BENCHMARK(BM_Emissions)->Unit(benchmark::kMicrosecond);

@@ -57,7 +57,8 @@ int RunTrain(const TrainFlags& flags, const GlobalFlags& global) {
       recognize::TrainRecognizer(sequences, recognize::TrainingOptions{}, &summary);
   io::WriteFileAtomically(flags.out, recognize::ModelToJson(model));
   if (!global.quiet) {
-    std::fprintf(stderr, "takeoff train: %s; wrote %s\n", summary.message.c_str(), flags.out.c_str());
+    std::fprintf(stderr, "takeoff train: %s; wrote %s\n", summary.message.c_str(),
+                 flags.out.c_str());
   }
   return 0;
 }

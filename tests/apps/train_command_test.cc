@@ -24,9 +24,9 @@ void MakeClips(const TempDir& dir) {
   for (const char* skill : {"tuck_jump", "back_tuck_salto"}) {
     for (int seed = 0; seed < 3; ++seed) {
       const std::string out = dir.File("clips/" + std::to_string(n++));
-      const ProgramRun run = RunTakeoff(dir, std::string("-q synth --truth-only --skill ") + skill +
-                                                 " --seed " + std::to_string(500 + seed) +
-                                                 " --out " + Quote(out));
+      const ProgramRun run =
+          RunTakeoff(dir, std::string("-q synth --truth-only --skill ") + skill + " --seed " +
+                              std::to_string(500 + seed) + " --out " + Quote(out));
       ASSERT_EQ(run.exit_code, 0) << run.err;
     }
   }
@@ -47,9 +47,11 @@ TEST(TakeoffTrain, SameClipsGiveTheSameModelBytes) {
   TempDir dir;
   MakeClips(dir);
   const std::string clips = " --clips " + Quote(dir.File("clips"));
-  const ProgramRun first = RunTakeoff(dir, "-q train" + clips + " --out " + Quote(dir.File("a.json")));
+  const ProgramRun first =
+      RunTakeoff(dir, "-q train" + clips + " --out " + Quote(dir.File("a.json")));
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  const ProgramRun second = RunTakeoff(dir, "train" + clips + " --out " + Quote(dir.File("b.json")));
+  const ProgramRun second =
+      RunTakeoff(dir, "train" + clips + " --out " + Quote(dir.File("b.json")));
   ASSERT_EQ(second.exit_code, 0) << second.err;
   const std::string model = Slurp(dir.File("a.json"));
   EXPECT_EQ(model, Slurp(dir.File("b.json")));
@@ -60,13 +62,13 @@ TEST(TakeoffTrain, SameClipsGiveTheSameModelBytes) {
 
 TEST(TakeoffTrain, MissingOrEmptyFolderIsBadInput) {
   TempDir dir;
-  ProgramRun run = RunTakeoff(dir, "train --clips " + Quote(dir.File("none")) + " --out " +
-                                       Quote(dir.File("m.json")));
+  ProgramRun run = RunTakeoff(
+      dir, "train --clips " + Quote(dir.File("none")) + " --out " + Quote(dir.File("m.json")));
   EXPECT_EQ(run.exit_code, 3) << run.err;
   EXPECT_EQ(Lines(run.err), 1) << run.err;
   std::filesystem::create_directories(dir.File("empty"));
-  run = RunTakeoff(dir, "train --clips " + Quote(dir.File("empty")) + " --out " +
-                            Quote(dir.File("m.json")));
+  run = RunTakeoff(
+      dir, "train --clips " + Quote(dir.File("empty")) + " --out " + Quote(dir.File("m.json")));
   EXPECT_EQ(run.exit_code, 3) << run.err;
   EXPECT_NE(run.err.find("truth.json"), std::string::npos) << run.err;
   EXPECT_FALSE(std::filesystem::exists(dir.File("m.json")));

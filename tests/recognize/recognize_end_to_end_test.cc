@@ -52,7 +52,8 @@ io::AnalysisFile Concatenate(io::AnalysisFile a, const io::AnalysisFile& b) {
   const io::FrameRecord& last = a.frames.back();
   const io::FrameRecord& first = b.frames.front();
   const Eigen::Matrix3d rotation =
-      Eigen::AngleAxisd(Heading(last) - Heading(first), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      Eigen::AngleAxisd(Heading(last) - Heading(first), Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
   Eigen::Vector3d from = (*first.keypoints_3d)[0], to = (*last.keypoints_3d)[0];
   from.z() = to.z() = 0.0;
   const int64_t offset = last.frame + 1;
@@ -93,8 +94,8 @@ TEST(ShippedModel, ExistsAndRoundTripsThroughItsFile) {
 }
 
 TEST(RecognizeSkills, ClipWithTwoDifferentJumpsGivesTwoEntriesWithTheirSkills) {
-  const io::AnalysisFile truth = Concatenate(Truth(io::Skill::kStraightJump, 771),
-                                             Truth(io::Skill::kBackTuckSalto, 772));
+  const io::AnalysisFile truth =
+      Concatenate(Truth(io::Skill::kStraightJump, 771), Truth(io::Skill::kBackTuckSalto, 772));
   const io::AnalysisFile out = Analyse(truth);
   ASSERT_EQ(out.jumps.size(), 2u);
   EXPECT_EQ(out.jumps[0].skill, io::Skill::kStraightJump);
@@ -106,8 +107,8 @@ TEST(RecognizeSkills, ClipWithTwoDifferentJumpsGivesTwoEntriesWithTheirSkills) {
 }
 
 TEST(RecognizeSkills, PhasesAgreeWithBiomechsTakeoffAndLanding) {
-  const io::AnalysisFile out = Analyse(Concatenate(Truth(io::Skill::kTuckJump, 773),
-                                                   Truth(io::Skill::kSplitLeap, 774)));
+  const io::AnalysisFile out =
+      Analyse(Concatenate(Truth(io::Skill::kTuckJump, 773), Truth(io::Skill::kSplitLeap, 774)));
   ASSERT_EQ(out.jumps.size(), 2u);
   EXPECT_EQ(out.jumps[0].skill, io::Skill::kTuckJump);
   EXPECT_EQ(out.jumps[1].skill, io::Skill::kSplitLeap);
@@ -184,11 +185,12 @@ TEST(Features, InvariantToHeadingPositionAndBodySize) {
 }
 
 TEST(RecognizeOffline, FindsTheJumpsOfALongSequenceWithoutBiomech) {
-  const io::AnalysisFile truth = Concatenate(Truth(io::Skill::kPikeJump, 777),
-                                             Truth(io::Skill::kStandingLongJump, 778));
+  const io::AnalysisFile truth =
+      Concatenate(Truth(io::Skill::kPikeJump, 777), Truth(io::Skill::kStandingLongJump, 778));
   const BodySeries series = pipeline::BodySeriesFromAnalysisFile(truth, truth.video.fps);
   const recognize::FeatureSeries features = recognize::ComputeFeatures(series);
-  const recognize::Recognition r = recognize::RecognizeOffline(*recognize::ShippedModel(), features);
+  const recognize::Recognition r =
+      recognize::RecognizeOffline(*recognize::ShippedModel(), features);
   ASSERT_TRUE(r.success) << r.message;
   ASSERT_EQ(r.jumps.size(), 2u);
   EXPECT_EQ(r.jumps[0].skill, "pike_jump");
@@ -204,8 +206,9 @@ TEST(OnlineRecognizer, AgreesWithOfflineDecodingAfterItsLag) {
   const BodySeries series = pipeline::BodySeriesFromAnalysisFile(truth, truth.video.fps);
   const recognize::FeatureSeries features = recognize::ComputeFeatures(series);
   const RecognizerModel& model = *recognize::ShippedModel();
-  const recognize::ViterbiResult offline = recognize::Viterbi(
-      recognize::BuildNetwork(model, features.fps), recognize::EmissionLogLikelihoods(model, features));
+  const recognize::ViterbiResult offline =
+      recognize::Viterbi(recognize::BuildNetwork(model, features.fps),
+                         recognize::EmissionLogLikelihoods(model, features));
   recognize::OnlineRecognizer online(model, features.fps, 10);
   std::vector<recognize::OnlineRecognizer::Decision> decisions;
   for (int t = 0; t < features.size(); ++t) {

@@ -22,7 +22,8 @@ recognize::LabelledSequence LabelledSequenceFromFile(const io::AnalysisFile& fil
   s.name = name;
   s.series = BodySeriesFromAnalysisFile(file, file.video.fps);
   s.phases.assign(s.series.size(), Phase::kOther);
-  for (const io::FrameRecord& frame : file.frames) s.phases[frame.frame] = FromFilePhase(frame.phase);
+  for (const io::FrameRecord& frame : file.frames)
+    s.phases[frame.frame] = FromFilePhase(frame.phase);
   for (const io::JumpRecord& jump : file.jumps) {
     recognize::LabelledJump j;
     j.skill = std::string(io::SkillName(jump.skill));

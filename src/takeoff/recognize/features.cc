@@ -67,12 +67,25 @@ constexpr std::array<Keypoint, 4> kFeet = {Keypoint::kLeftAnkle, Keypoint::kLeft
 
 }  // namespace
 
-const std::array<std::string_view, kNumFeatures> kFeatureNames = {
-    "com_height",        "com_vertical_speed", "com_horizontal_speed", "com_vertical_accel",
-    "trunk_up",          "knee_flexion",       "hip_flexion",          "hip_abduction",
-    "split_angle",       "hip_flexion_asymmetry", "shoulder_flexion",  "elbow_flexion",
-    "somersault_rate",   "twist_rate",         "side_rotation_rate",   "foot_clearance",
-    "hand_height",       "knee_flexion_rate",  "hip_flexion_rate"};
+const std::array<std::string_view, kNumFeatures> kFeatureNames = {"com_height",
+                                                                  "com_vertical_speed",
+                                                                  "com_horizontal_speed",
+                                                                  "com_vertical_accel",
+                                                                  "trunk_up",
+                                                                  "knee_flexion",
+                                                                  "hip_flexion",
+                                                                  "hip_abduction",
+                                                                  "split_angle",
+                                                                  "hip_flexion_asymmetry",
+                                                                  "shoulder_flexion",
+                                                                  "elbow_flexion",
+                                                                  "somersault_rate",
+                                                                  "twist_rate",
+                                                                  "side_rotation_rate",
+                                                                  "foot_clearance",
+                                                                  "hand_height",
+                                                                  "knee_flexion_rate",
+                                                                  "hip_flexion_rate"};
 
 void FeatureOptions::Check() const {
   CheckOption(smoothing_window_s > 0.0 && std::isfinite(smoothing_window_s), "smoothing_window_s",
@@ -127,8 +140,8 @@ FeatureSeries ComputeFeatures(const BodySeries& series, const FeatureOptions& op
     raw(kRawAbduction, f) =
         mean(ReportedAngle::kLeftHipAbduction, ReportedAngle::kRightHipAbduction);
     raw(kRawSplit, f) = one(ReportedAngle::kSplitAngle);
-    raw(kRawHipAsymmetry, f) = std::abs(one(ReportedAngle::kLeftHipFlexion) -
-                                        one(ReportedAngle::kRightHipFlexion));
+    raw(kRawHipAsymmetry, f) =
+        std::abs(one(ReportedAngle::kLeftHipFlexion) - one(ReportedAngle::kRightHipFlexion));
     raw(kRawShoulder, f) =
         mean(ReportedAngle::kLeftShoulderFlexion, ReportedAngle::kRightShoulderFlexion);
     raw(kRawElbow, f) = mean(ReportedAngle::kLeftElbowFlexion, ReportedAngle::kRightElbowFlexion);
@@ -145,17 +158,20 @@ FeatureSeries ComputeFeatures(const BodySeries& series, const FeatureOptions& op
     const int prev = f > 0 && out.valid[f - 1] ? f - 1 : f;
     const int next = f + 1 < n && out.valid[f + 1] ? f + 1 : f;
     if (next > prev) {
-      const Eigen::Quaterniond relative = world_from_body[prev]->conjugate() * *world_from_body[next];
+      const Eigen::Quaterniond relative =
+          world_from_body[prev]->conjugate() * *world_from_body[next];
       const Eigen::AngleAxisd aa(relative.normalized());
       const Eigen::Vector3d omega = aa.axis() * aa.angle() * series.fps / (next - prev);
-      raw(kRawSomersault, f) = -omega.y();  // body y is the athlete's left: + about it pitches forward
+      raw(kRawSomersault, f) =
+          -omega.y();  // body y is the athlete's left: + about it pitches forward
       raw(kRawTwist, f) = std::abs(omega.z());
       raw(kRawSide, f) = std::abs(omega.x());
     }
   }
 
   SavitzkyGolayFilter::Options sg;
-  sg.half_window = std::max(2, static_cast<int>(std::lround(0.5 * options.smoothing_window_s * series.fps)));
+  sg.half_window =
+      std::max(2, static_cast<int>(std::lround(0.5 * options.smoothing_window_s * series.fps)));
   sg.polynomial_order = 2;
   const SignalDerivatives d = SavitzkyGolayFilter(sg).Apply(raw, out.valid, series.fps);
   const double max_accel = 3.0 * kGravity / length;
@@ -167,7 +183,8 @@ FeatureSeries ComputeFeatures(const BodySeries& series, const FeatureOptions& op
     auto col = out.values.col(f);
     col(static_cast<int>(Feature::kComHeight)) = value(kRawComZ);
     col(static_cast<int>(Feature::kComVerticalSpeed)) = first(kRawComZ);
-    col(static_cast<int>(Feature::kComHorizontalSpeed)) = std::hypot(first(kRawComX), first(kRawComY));
+    col(static_cast<int>(Feature::kComHorizontalSpeed)) =
+        std::hypot(first(kRawComX), first(kRawComY));
     col(static_cast<int>(Feature::kComVerticalAccel)) =
         std::clamp(second(kRawComZ), -max_accel, max_accel);
     col(static_cast<int>(Feature::kTrunkUp)) = value(kRawTrunkUp);
@@ -207,7 +224,8 @@ Eigen::MatrixXd ReportedAngleRates(const BodySeries& series, const FeatureOption
     }
   }
   SavitzkyGolayFilter::Options sg;
-  sg.half_window = std::max(2, static_cast<int>(std::lround(0.5 * options.smoothing_window_s * series.fps)));
+  sg.half_window =
+      std::max(2, static_cast<int>(std::lround(0.5 * options.smoothing_window_s * series.fps)));
   sg.polynomial_order = 2;
   const SignalDerivatives d = SavitzkyGolayFilter(sg).Apply(angles, valid, series.fps);
   Eigen::MatrixXd rates = Eigen::MatrixXd::Zero(kNumReportedAngles, n);

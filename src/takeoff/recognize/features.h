@@ -26,25 +26,25 @@ namespace takeoff::recognize {
 
 // The features, in row order of FeatureSeries::values.
 enum class Feature : int {
-  kComHeight = 0,      // COM height / L
-  kComVerticalSpeed,   // d(COM z)/dt / L, 1/s
-  kComHorizontalSpeed, // |horizontal COM velocity| / L, 1/s
-  kComVerticalAccel,   // d²(COM z)/dt² / L, 1/s² (clamped to ±3 g / L)
-  kTrunkUp,            // z component of unit(neck - pelvis): 1 upright, -1 upside down
-  kKneeFlexion,        // mean of both knees, rad
-  kHipFlexion,         // mean of both hips, rad
-  kHipAbduction,       // mean of both hips, rad
-  kSplitAngle,         // angle between the thighs, rad
+  kComHeight = 0,        // COM height / L
+  kComVerticalSpeed,     // d(COM z)/dt / L, 1/s
+  kComHorizontalSpeed,   // |horizontal COM velocity| / L, 1/s
+  kComVerticalAccel,     // d²(COM z)/dt² / L, 1/s² (clamped to ±3 g / L)
+  kTrunkUp,              // z component of unit(neck - pelvis): 1 upright, -1 upside down
+  kKneeFlexion,          // mean of both knees, rad
+  kHipFlexion,           // mean of both hips, rad
+  kHipAbduction,         // mean of both hips, rad
+  kSplitAngle,           // angle between the thighs, rad
   kHipFlexionAsymmetry,  // |left - right hip flexion|, rad (a split leap's front/back legs)
-  kShoulderFlexion,    // mean of both shoulders, rad
-  kElbowFlexion,       // mean of both elbows, rad
-  kSomersaultRate,     // trunk angular velocity about its lateral axis, rad/s, + backward
-  kTwistRate,          // |angular velocity about the trunk's long axis|, rad/s
-  kSideRotationRate,   // |angular velocity about the trunk's forward axis|, rad/s (cartwheel)
-  kFootClearance,      // lowest foot keypoint above its standing height, / L
-  kHandHeight,         // lowest wrist height / L
-  kKneeFlexionRate,    // d(knee flexion)/dt, rad/s
-  kHipFlexionRate,     // d(hip flexion)/dt, rad/s
+  kShoulderFlexion,      // mean of both shoulders, rad
+  kElbowFlexion,         // mean of both elbows, rad
+  kSomersaultRate,       // trunk angular velocity about its lateral axis, rad/s, + backward
+  kTwistRate,            // |angular velocity about the trunk's long axis|, rad/s
+  kSideRotationRate,     // |angular velocity about the trunk's forward axis|, rad/s (cartwheel)
+  kFootClearance,        // lowest foot keypoint above its standing height, / L
+  kHandHeight,           // lowest wrist height / L
+  kKneeFlexionRate,      // d(knee flexion)/dt, rad/s
+  kHipFlexionRate,       // d(hip flexion)/dt, rad/s
 };
 inline constexpr int kNumFeatures = 19;
 

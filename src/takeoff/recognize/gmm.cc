@@ -26,9 +26,9 @@ void DiagonalGmm::Finalize() {
   log_constant_.resize(k);
   inverse_variances_ = variances.cwiseInverse();
   for (int c = 0; c < k; ++c) {
-    log_constant_(c) = std::log(std::max(weights(c), 1e-300)) -
-                       0.5 * (dimension() * std::log(2.0 * M_PI) +
-                              variances.col(c).array().log().sum());
+    log_constant_(c) =
+        std::log(std::max(weights(c), 1e-300)) -
+        0.5 * (dimension() * std::log(2.0 * M_PI) + variances.col(c).array().log().sum());
   }
 }
 
@@ -80,7 +80,8 @@ DiagonalGmm FitGmm(const Eigen::MatrixXd& data, const GmmFitOptions& options) {
     int far = 0;
     nearest.maxCoeff(&far);
     centres.col(c) = data.col(far);
-    nearest = nearest.cwiseMin((data.colwise() - centres.col(c)).colwise().squaredNorm().transpose());
+    nearest =
+        nearest.cwiseMin((data.colwise() - centres.col(c)).colwise().squaredNorm().transpose());
   }
 
   // k-means.

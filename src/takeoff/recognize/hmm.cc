@@ -99,8 +99,7 @@ ViterbiResult Viterbi(const MarkovChain& chain, const Eigen::MatrixXd& log_emiss
   return r;
 }
 
-FixedLagViterbi::FixedLagViterbi(const MarkovChain& chain, int lag)
-    : chain_(chain), lag_(lag) {
+FixedLagViterbi::FixedLagViterbi(const MarkovChain& chain, int lag) : chain_(chain), lag_(lag) {
   CheckOption(lag >= 0, "lag", lag, "lag >= 0");
   const int n = chain.size();
   delta_.resize(n);

@@ -19,8 +19,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr Phase kPhases[] = {Phase::kStand,   Phase::kApproach, Phase::kCrouch, Phase::kTakeoff,
-                             Phase::kFlight,  Phase::kLanding,  Phase::kOther};
+constexpr Phase kPhases[] = {Phase::kStand,  Phase::kApproach, Phase::kCrouch, Phase::kTakeoff,
+                             Phase::kFlight, Phase::kLanding,  Phase::kOther};
 
 double StayProbability(double duration_s, double fps) {
   return std::clamp(1.0 - 1.0 / (duration_s * fps), 0.0, 0.98);
@@ -74,7 +74,8 @@ class Reader {
       Fail(where, "must be an array of " + std::to_string(size) + " numbers");
     }
     Eigen::VectorXd v(j.size());
-    for (size_t i = 0; i < j.size(); ++i) v(i) = Number(j[i], where + "[" + std::to_string(i) + "]");
+    for (size_t i = 0; i < j.size(); ++i)
+      v(i) = Number(j[i], where + "[" + std::to_string(i) + "]");
     return v;
   }
   std::vector<int> Indices(const Json& j, const std::string& where, int limit) const {
@@ -82,7 +83,8 @@ class Reader {
     std::vector<int> out;
     for (size_t i = 0; i < j.size(); ++i) {
       const int k = Integer(j[i], where + "[" + std::to_string(i) + "]");
-      if (k < 0 || k >= limit) Fail(where, "holds state " + std::to_string(k) + " of " + std::to_string(limit));
+      if (k < 0 || k >= limit)
+        Fail(where, "holds state " + std::to_string(k) + " of " + std::to_string(limit));
       out.push_back(k);
     }
     return out;
@@ -118,7 +120,8 @@ MarkovChain BuildNetwork(const RecognizerModel& model, double fps) {
   const int landing0 = model.landing.front();
   t.Leave(model.stand, {{model.approach, 0.25}, {crouch0, 0.7}, {takeoff0, 0.05}});
   t.Leave(model.approach, {{model.stand, 0.25}, {crouch0, 0.7}, {takeoff0, 0.05}});
-  auto chain_through = [&](const std::vector<int>& states, const std::vector<std::pair<int, double>>& after) {
+  auto chain_through = [&](const std::vector<int>& states,
+                           const std::vector<std::pair<int, double>>& after) {
     for (size_t k = 0; k + 1 < states.size(); ++k) t.Leave(states[k], {{states[k + 1], 1.0}});
     t.Leave(states.back(), after);
   };
@@ -176,7 +179,8 @@ std::string ModelToJson(const RecognizerModel& model) {
   j["takeoff"] = model.takeoff;
   j["landing"] = model.landing;
   Json chains = Json::array();
-  for (const FlightChain& c : model.chains) chains.push_back({{"name", c.name}, {"states", c.states}});
+  for (const FlightChain& c : model.chains)
+    chains.push_back({{"name", c.name}, {"states", c.states}});
   j["chains"] = chains;
   j["unknown_test"] = {{"ratio_threshold", model.ratio_threshold},
                        {"novelty_threshold", model.novelty_threshold}};
@@ -219,14 +223,17 @@ RecognizerModel ModelFromJson(std::string_view text, const std::string& label) {
   const Json& f = r.Field(j, "features", "");
   const Json& names = r.Field(f, "names", ".features");
   if (!names.is_array() || names.size() != kNumFeatures) {
-    r.Fail(".features.names", "must list the " + std::to_string(kNumFeatures) + " features of this build");
+    r.Fail(".features.names",
+           "must list the " + std::to_string(kNumFeatures) + " features of this build");
   }
   for (int i = 0; i < kNumFeatures; ++i) {
     if (!names[i].is_string() || names[i].get<std::string>() != kFeatureNames[i]) {
-      r.Fail(".features.names[" + std::to_string(i) + "]", "must be \"" + std::string(kFeatureNames[i]) + "\"");
+      r.Fail(".features.names[" + std::to_string(i) + "]",
+             "must be \"" + std::string(kFeatureNames[i]) + "\"");
     }
   }
-  m.features.smoothing_window_s = r.Number(r.Field(f, "smoothing_window_s", ".features"), ".features.smoothing_window_s");
+  m.features.smoothing_window_s =
+      r.Number(r.Field(f, "smoothing_window_s", ".features"), ".features.smoothing_window_s");
   m.feature_mean = r.Vector(r.Field(f, "mean", ".features"), ".features.mean", kNumFeatures);
   m.feature_scale = r.Vector(r.Field(f, "scale", ".features"), ".features.scale", kNumFeatures);
   if ((m.feature_scale.array() <= 0).any()) r.Fail(".features.scale", "must be positive");
@@ -239,7 +246,8 @@ RecognizerModel ModelFromJson(std::string_view text, const std::string& label) {
     ModelState state;
     state.phase = r.ParsePhaseName(r.Field(s, "phase", where), where + ".phase");
     state.chain = r.Integer(r.Field(s, "chain", where), where + ".chain");
-    state.mean_duration_s = r.Number(r.Field(s, "mean_duration_s", where), where + ".mean_duration_s");
+    state.mean_duration_s =
+        r.Number(r.Field(s, "mean_duration_s", where), where + ".mean_duration_s");
     if (!(state.mean_duration_s > 0)) r.Fail(where + ".mean_duration_s", "must be positive");
     state.emission.weights = r.Vector(r.Field(s, "weights", where), where + ".weights", -1);
     const int k = static_cast<int>(state.emission.weights.size());
@@ -255,8 +263,10 @@ RecognizerModel ModelFromJson(std::string_view text, const std::string& label) {
       state.emission.means.col(c) = r.Vector(means[c], where + ".means", kNumFeatures);
       state.emission.variances.col(c) = r.Vector(vars[c], where + ".variances", kNumFeatures);
     }
-    if ((state.emission.variances.array() <= 0).any()) r.Fail(where + ".variances", "must be positive");
-    if ((state.emission.weights.array() < 0).any() || std::abs(state.emission.weights.sum() - 1) > 1e-6) {
+    if ((state.emission.variances.array() <= 0).any())
+      r.Fail(where + ".variances", "must be positive");
+    if ((state.emission.weights.array() < 0).any() ||
+        std::abs(state.emission.weights.sum() - 1) > 1e-6) {
       r.Fail(where + ".weights", "must be non-negative and sum to one");
     }
     state.emission.Finalize();
@@ -272,7 +282,8 @@ RecognizerModel ModelFromJson(std::string_view text, const std::string& label) {
     r.Fail(".crouch/.takeoff/.landing", "must each hold at least one state");
   }
   const Json& chains = r.Field(j, "chains", "");
-  if (!chains.is_array() || chains.size() < 2) r.Fail(".chains", "must hold a class and the generic chain");
+  if (!chains.is_array() || chains.size() < 2)
+    r.Fail(".chains", "must hold a class and the generic chain");
   for (size_t c = 0; c < chains.size(); ++c) {
     const std::string where = ".chains[" + std::to_string(c) + "]";
     FlightChain chain;
@@ -285,8 +296,10 @@ RecognizerModel ModelFromJson(std::string_view text, const std::string& label) {
   }
   if (m.chains.back().name != "generic") r.Fail(".chains", "must end with the \"generic\" chain");
   const Json& test = r.Field(j, "unknown_test", "");
-  m.ratio_threshold = r.Number(r.Field(test, "ratio_threshold", ".unknown_test"), ".unknown_test.ratio_threshold");
-  m.novelty_threshold = r.Number(r.Field(test, "novelty_threshold", ".unknown_test"), ".unknown_test.novelty_threshold");
+  m.ratio_threshold =
+      r.Number(r.Field(test, "ratio_threshold", ".unknown_test"), ".unknown_test.ratio_threshold");
+  m.novelty_threshold = r.Number(r.Field(test, "novelty_threshold", ".unknown_test"),
+                                 ".unknown_test.novelty_threshold");
   if (j.contains("motion_prior")) {
     const Json& prior = j["motion_prior"];
     for (size_t i = 0; i < prior.size(); ++i) {
@@ -295,8 +308,10 @@ RecognizerModel ModelFromJson(std::string_view text, const std::string& label) {
       s.phase = r.ParsePhaseName(r.Field(prior[i], "phase", where), where + ".phase");
       s.chain = r.Integer(r.Field(prior[i], "chain", where), where + ".chain");
       s.frames = r.Integer(r.Field(prior[i], "frames", where), where + ".frames");
-      const Eigen::VectorXd mean = r.Vector(r.Field(prior[i], "mean_rad_s", where), where + ".mean_rad_s", -1);
-      const Eigen::VectorXd sd = r.Vector(r.Field(prior[i], "std_rad_s", where), where + ".std_rad_s", mean.size());
+      const Eigen::VectorXd mean =
+          r.Vector(r.Field(prior[i], "mean_rad_s", where), where + ".mean_rad_s", -1);
+      const Eigen::VectorXd sd =
+          r.Vector(r.Field(prior[i], "std_rad_s", where), where + ".std_rad_s", mean.size());
       s.mean_rad_s.assign(mean.data(), mean.data() + mean.size());
       s.std_rad_s.assign(sd.data(), sd.data() + sd.size());
       m.motion_stats.push_back(std::move(s));

@@ -38,20 +38,20 @@ inline constexpr int kSharedState = -1;
 
 // One state of the network.
 struct ModelState {
-  Phase phase = Phase::kStand;  // the phase the state reports
-  int chain = kSharedState;     // index into RecognizerModel::chains, or kSharedState
-  double mean_duration_s = 0.1; // expected time spent in the state; > 0
-  DiagonalGmm emission;         // over standardised features
+  Phase phase = Phase::kStand;   // the phase the state reports
+  int chain = kSharedState;      // index into RecognizerModel::chains, or kSharedState
+  double mean_duration_s = 0.1;  // expected time spent in the state; > 0
+  DiagonalGmm emission;          // over standardised features
 };
 
 // Expected joint-angle velocities of one (phase, class): the motion prior
 // for the tracker (motion_prior.h).
 struct PhaseMotionStats {
   Phase phase = Phase::kStand;
-  int chain = kSharedState;      // class index, or kSharedState for all classes together
+  int chain = kSharedState;        // class index, or kSharedState for all classes together
   std::vector<double> mean_rad_s;  // per reported angle (body/joint_angles.h order)
   std::vector<double> std_rad_s;
-  int frames = 0;                // training frames behind the figures
+  int frames = 0;  // training frames behind the figures
 };
 
 // A flight chain: the states of one class, in order.
@@ -66,7 +66,7 @@ struct RecognizerModel {
   Eigen::VectorXd feature_scale;  // kNumFeatures, > 0
   FeatureOptions features;        // as used in training
   std::vector<ModelState> states;
-  int stand = 0, approach = 1;    // shared ground states
+  int stand = 0, approach = 1;                // shared ground states
   std::vector<int> crouch, takeoff, landing;  // shared phase chains, in order
   std::vector<FlightChain> chains;            // one per class; the last is "generic"
   // Unknown test, learned from the training jumps: a jump whose best class

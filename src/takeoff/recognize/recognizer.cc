@@ -24,8 +24,8 @@ std::vector<bool> FlightStates(const RecognizerModel& model) {
 double Logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
 // Classifies one flight from its per-chain scores.
-void Classify(const RecognizerModel& model, const RecognizerOptions& options, int frames, double fps,
-              RecognizedJump* jump) {
+void Classify(const RecognizerModel& model, const RecognizerOptions& options, int frames,
+              double fps, RecognizedJump* jump) {
   const int generic = model.generic();
   const int unknown_chain = model.ChainIndex("unknown");
   int best = -1;
@@ -70,7 +70,8 @@ void Classify(const RecognizerModel& model, const RecognizerOptions& options, in
                       : generic;
   } else {
     jump->skill = model.chains[best].name;
-    jump->confidence = options.unknown_test ? posterior * Logistic(weight * frames * margin) : posterior;
+    jump->confidence =
+        options.unknown_test ? posterior * Logistic(weight * frames * margin) : posterior;
     jump->chain = best;
   }
 }
@@ -82,7 +83,8 @@ void RecognizerOptions::Check() const {
               "independent_frames_per_s > 0");
 }
 
-Eigen::MatrixXd EmissionLogLikelihoods(const RecognizerModel& model, const FeatureSeries& features) {
+Eigen::MatrixXd EmissionLogLikelihoods(const RecognizerModel& model,
+                                       const FeatureSeries& features) {
   const int n = static_cast<int>(model.states.size());
   Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n, features.size());
   for (int t = 0; t < features.size(); ++t) {
@@ -105,7 +107,8 @@ std::vector<double> ScoreFlight(const RecognizerModel& model, const Eigen::Matri
     }
     const MarkovChain chain = BuildFlightChain(model, static_cast<int>(c), fps);
     const ForwardResult f = Forward(chain, e, static_cast<int>(states.size()) - 1);
-    const double stay = std::clamp(1.0 - 1.0 / (model.states[states.back()].mean_duration_s * fps), 0.0, 0.98);
+    const double stay =
+        std::clamp(1.0 - 1.0 / (model.states[states.back()].mean_duration_s * fps), 0.0, 0.98);
     scores[c] = f.log_likelihood + std::log(1.0 - stay);
   }
   return scores;
@@ -154,7 +157,8 @@ Recognition RecognizeWithFlights(const RecognizerModel& model, const FeatureSeri
   for (int t = 0; t < frames; ++t) r.phases[t] = model.states[path.states[t]].phase;
   for (RecognizedJump& jump : r.jumps) {
     int start = std::clamp(jump.takeoff_frame, 0, frames - 1);
-    while (start > 0 && (r.phases[start - 1] == Phase::kCrouch || r.phases[start - 1] == Phase::kTakeoff)) {
+    while (start > 0 &&
+           (r.phases[start - 1] == Phase::kCrouch || r.phases[start - 1] == Phase::kTakeoff)) {
       --start;
     }
     // A run-up belongs to the jump (formats.md: start of the countermovement or run-up).
@@ -197,7 +201,9 @@ Recognition RecognizeOffline(const RecognizerModel& model, const FeatureSeries& 
 }
 
 OnlineRecognizer::OnlineRecognizer(const RecognizerModel& model, double fps, int lag_frames)
-    : model_(model), decoder_(BuildNetwork(model, fps), lag_frames), emission_(model.states.size()) {}
+    : model_(model),
+      decoder_(BuildNetwork(model, fps), lag_frames),
+      emission_(model.states.size()) {}
 
 OnlineRecognizer::Decision OnlineRecognizer::Make(int frame, int state) const {
   Decision d;
@@ -228,7 +234,8 @@ std::vector<OnlineRecognizer::Decision> OnlineRecognizer::Finish() {
   const std::vector<int> states = decoder_.Finish();
   std::vector<Decision> out;
   const int first = frames_ - static_cast<int>(states.size());
-  for (size_t k = 0; k < states.size(); ++k) out.push_back(Make(first + static_cast<int>(k), states[k]));
+  for (size_t k = 0; k < states.size(); ++k)
+    out.push_back(Make(first + static_cast<int>(k), states[k]));
   frames_ = 0;
   return out;
 }

@@ -53,14 +53,14 @@ struct RecognizedJump {
   double confidence = 0.0;        // 0..1
   int chain = -1;                 // the chain its flight was decoded with (-1: none fitted)
   int start_frame = 0, takeoff_frame = 0, landing_frame = 0, end_frame = 0;
-  double ratio_per_frame = 0.0;    // (best class - generic) log-likelihood per flight frame
-  double novelty_per_frame = 0.0;  // generic log-likelihood per flight frame
+  double ratio_per_frame = 0.0;        // (best class - generic) log-likelihood per flight frame
+  double novelty_per_frame = 0.0;      // generic log-likelihood per flight frame
   std::vector<double> log_likelihood;  // per chain (model.chains order), flight frames only
 };
 
 // Result of the recognizers.
 struct Recognition {
-  bool success = false;       // false when no frame had features or no path fitted
+  bool success = false;  // false when no frame had features or no path fitted
   std::string message;
   std::vector<Phase> phases;  // one per frame
   std::vector<int> states;    // model state per frame (-1 where undecided)

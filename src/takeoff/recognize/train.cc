@@ -71,15 +71,18 @@ void TrainingOptions::Check() const {
   CheckOption(flight_states >= 1, "flight_states", flight_states, "flight_states >= 1");
   CheckOption(landing_states >= 1, "landing_states", landing_states, "landing_states >= 1");
   CheckOption(components >= 1, "components", components, "components >= 1");
-  CheckOption(flight_components >= 1, "flight_components", flight_components, "flight_components >= 1");
-  CheckOption(generic_components >= 1, "generic_components", generic_components, "generic_components >= 1");
+  CheckOption(flight_components >= 1, "flight_components", flight_components,
+              "flight_components >= 1");
+  CheckOption(generic_components >= 1, "generic_components", generic_components,
+              "generic_components >= 1");
   CheckOption(variance_floor > 0.0, "variance_floor", variance_floor, "variance_floor > 0");
   CheckOption(min_class_jumps >= 1, "min_class_jumps", min_class_jumps, "min_class_jumps >= 1");
   CheckOption(ratio_quantile >= 0.0 && ratio_quantile < 1.0, "ratio_quantile", ratio_quantile,
               "0 <= ratio_quantile < 1");
   CheckOption(novelty_quantile >= 0.0 && novelty_quantile < 1.0, "novelty_quantile",
               novelty_quantile, "0 <= novelty_quantile < 1");
-  CheckOption(threshold_margin >= 0.0, "threshold_margin", threshold_margin, "threshold_margin >= 0");
+  CheckOption(threshold_margin >= 0.0, "threshold_margin", threshold_margin,
+              "threshold_margin >= 0");
   for (double sigma : augment_noise_m) {
     CheckOption(sigma > 0.0 && sigma < 1.0, "augment_noise_m", sigma, "0 < augment_noise_m < 1");
   }
@@ -167,15 +170,19 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
   };
   model.stand = add_state(Phase::kStand, kSharedState);
   model.approach = add_state(Phase::kApproach, kSharedState);
-  for (int k = 0; k < options.crouch_states; ++k) model.crouch.push_back(add_state(Phase::kCrouch, kSharedState));
-  for (int k = 0; k < options.takeoff_states; ++k) model.takeoff.push_back(add_state(Phase::kTakeoff, kSharedState));
-  for (int k = 0; k < options.landing_states; ++k) model.landing.push_back(add_state(Phase::kLanding, kSharedState));
+  for (int k = 0; k < options.crouch_states; ++k)
+    model.crouch.push_back(add_state(Phase::kCrouch, kSharedState));
+  for (int k = 0; k < options.takeoff_states; ++k)
+    model.takeoff.push_back(add_state(Phase::kTakeoff, kSharedState));
+  for (int k = 0; k < options.landing_states; ++k)
+    model.landing.push_back(add_state(Phase::kLanding, kSharedState));
   std::vector<bool> has_hands;
   for (size_t c = 0; c < classes.size(); ++c) {
     FlightChain chain;
     chain.name = classes[c];
     const int ci = static_cast<int>(c);
-    for (int k = 0; k < options.flight_states; ++k) chain.states.push_back(add_state(Phase::kFlight, ci));
+    for (int k = 0; k < options.flight_states; ++k)
+      chain.states.push_back(add_state(Phase::kFlight, ci));
     const bool hands = 2 * hand_jumps_of[classes[c]] > jumps_of[classes[c]];
     has_hands.push_back(hands);
     if (hands) {
@@ -188,7 +195,8 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
     FlightChain generic;
     generic.name = "generic";
     const int gi = static_cast<int>(classes.size());
-    for (int k = 0; k < options.flight_states; ++k) generic.states.push_back(add_state(Phase::kFlight, gi));
+    for (int k = 0; k < options.flight_states; ++k)
+      generic.states.push_back(add_state(Phase::kFlight, gi));
     model.chains.push_back(std::move(generic));
   }
 
@@ -240,12 +248,23 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
       while (end + 1 < n && s.phases[end + 1] == p && in_flight[end + 1] == in_flight[f]) ++end;
       if (!in_flight[f]) {
         switch (p) {
-          case Phase::kStand: Split(f, end, {model.stand}, si, &data); break;
-          case Phase::kApproach: Split(f, end, {model.approach}, si, &data); break;
-          case Phase::kCrouch: Split(f, end, model.crouch, si, &data); break;
-          case Phase::kTakeoff: Split(f, end, model.takeoff, si, &data); break;
-          case Phase::kLanding: Split(f, end, model.landing, si, &data); break;
-          default: break;
+          case Phase::kStand:
+            Split(f, end, {model.stand}, si, &data);
+            break;
+          case Phase::kApproach:
+            Split(f, end, {model.approach}, si, &data);
+            break;
+          case Phase::kCrouch:
+            Split(f, end, model.crouch, si, &data);
+            break;
+          case Phase::kTakeoff:
+            Split(f, end, model.takeoff, si, &data);
+            break;
+          case Phase::kLanding:
+            Split(f, end, model.landing, si, &data);
+            break;
+          default:
+            break;
         }
       }
       f = end + 1;
@@ -262,9 +281,10 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
       if (features[si].valid[f]) usable.push_back({si, f});
     }
     if (usable.empty()) {
-      throw InputError("no training frame for the " + std::string(PhaseName(state.phase)) +
-                       " state " + std::to_string(i) +
-                       (state.chain >= 0 ? " of " + model.chains[state.chain].name : std::string()));
+      throw InputError(
+          "no training frame for the " + std::string(PhaseName(state.phase)) + " state " +
+          std::to_string(i) +
+          (state.chain >= 0 ? " of " + model.chains[state.chain].name : std::string()));
     }
     Eigen::MatrixXd x(kNumFeatures, usable.size());
     for (size_t k = 0; k < usable.size(); ++k) {
@@ -272,7 +292,7 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
     }
     GmmFitOptions fit;
     fit.variance_floor = options.variance_floor;
-    fit.components = state.chain == kSharedState ? options.components
+    fit.components = state.chain == kSharedState      ? options.components
                      : state.chain == model.generic() ? options.generic_components
                                                       : options.flight_components;
     state.emission = FitGmm(x, fit);
@@ -290,7 +310,8 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
     if (s.jumps.empty()) continue;
     const Eigen::MatrixXd e = EmissionLogLikelihoods(model, features[si]);
     for (const LabelledJump& j : s.jumps) {
-      if (j.skill == "unknown" || std::find(classes.begin(), classes.end(), j.skill) == classes.end()) {
+      if (j.skill == "unknown" ||
+          std::find(classes.begin(), classes.end(), j.skill) == classes.end()) {
         continue;
       }
       const int first = std::max(0, j.takeoff_frame + 1);
@@ -308,7 +329,8 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
     }
   }
   model.ratio_threshold = Quantile(ratios, options.ratio_quantile) - options.threshold_margin;
-  model.novelty_threshold = Quantile(novelties, options.novelty_quantile) - options.threshold_margin;
+  model.novelty_threshold =
+      Quantile(novelties, options.novelty_quantile) - options.threshold_margin;
 
   // Motion prior: joint-angle velocity statistics per (phase, class) and per phase.
   {

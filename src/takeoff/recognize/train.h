@@ -35,13 +35,13 @@ struct LabelledSequence {
 // Options of TrainRecognizer().
 struct TrainingOptions {
   FeatureOptions features;
-  int crouch_states = 3;       // states of the crouch sub-model; >= 1
-  int takeoff_states = 2;      // >= 1
-  int flight_states = 3;       // per skill, before any hand support; >= 1
-  int landing_states = 4;      // >= 1
-  int components = 3;          // mixture components of a phase state; >= 1
-  int flight_components = 2;   // of a skill's flight state; >= 1
-  int generic_components = 4;  // of a generic flight state; >= 1
+  int crouch_states = 3;         // states of the crouch sub-model; >= 1
+  int takeoff_states = 2;        // >= 1
+  int flight_states = 3;         // per skill, before any hand support; >= 1
+  int landing_states = 4;        // >= 1
+  int components = 3;            // mixture components of a phase state; >= 1
+  int flight_components = 2;     // of a skill's flight state; >= 1
+  int generic_components = 4;    // of a generic flight state; >= 1
   double variance_floor = 0.05;  // standardised units²; > 0
   int min_class_jumps = 3;       // a class with fewer training jumps gets no chain; >= 1
   // The unknown test's thresholds are these quantiles of the training jumps'
@@ -54,7 +54,7 @@ struct TrainingOptions {
   // metres, added to every keypoint and the COM (seeded: deterministic).
   std::vector<double> augment_noise_m = {0.01, 0.02, 0.04};
   uint32_t random_seed = 1;  // of the augmentation noise
-  void Check() const;               // throws InvalidOptions naming the field
+  void Check() const;        // throws InvalidOptions naming the field
 };
 
 // Summary of TrainRecognizer().
