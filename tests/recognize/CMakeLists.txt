@@ -1,6 +1,6 @@
 takeoff_add_test(recognize_test
-  SOURCES hmm_test.cc gmm_test.cc
-  LINK takeoff::recognize)
+  SOURCES hmm_test.cc gmm_test.cc model_test.cc
+  LINK takeoff::recognize nlohmann_json::nlohmann_json)
 # End to end with the shipped model on synthetic truth (synth and pipeline
 # build the fixtures).
 if(TARGET takeoff_synth AND TARGET takeoff_pipeline)
