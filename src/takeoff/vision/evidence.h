@@ -9,7 +9,9 @@
 // Conventions: images are row-major with pixel centres at integer + 0.5
 // (docs/formats.md); all buffers of an Evidence have the frame's size and are
 // allocated on the first Compute() and reused afterwards (their data pointers
-// do not change while the frame size stays the same).
+// do not change while the frame size stays the same); Compute() makes no heap
+// allocation after the first frame (vision_benchmark counts them), except for
+// the phase correlation of a frame in which a third of the picture changed.
 //
 // Foreground test, per pixel, against a BackgroundModel: the colour
 // difference in units of that pixel's noise. A pixel darker than the
@@ -18,7 +20,10 @@
 // noise) is a cast shadow, not athlete. Strong pixels seed the silhouette and
 // weak ones extend it (hysteresis); small specks are dropped, the athlete's
 // region is chosen (the largest, or the one that overlaps the previous
-// frame's silhouette), fragments next to it are kept, and holes are filled.
+// frame's silhouette), fragments next to it are kept, the outline's mixed
+// pixels are kept only when nearer in colour to the athlete nearby than to
+// the background (coverage >= 1/2), and holes are filled. Distances are exact
+// Euclidean. docs/vision.md has the details and the measured figures.
 
 #include <cstdint>
 #include <opencv2/core.hpp>
@@ -55,7 +60,8 @@ struct Evidence {
   cv::Mat distance_inside;   // CV_32FC1, inside the silhouette: distance to the nearest
                              // outside pixel (px); 0 outside
   cv::Mat distance_outside;  // CV_32FC1, outside: distance to the nearest silhouette pixel
-                             // (px); 0 inside; large everywhere when the silhouette is empty
+                             // (px); 0 inside; width + height everywhere when the
+                             // silhouette is empty
   cv::Mat gradient_magnitude;    // CV_32FC1, |Sobel gradient| of the intensity (0..1 per pixel)
   cv::Mat gradient_orientation;  // CV_32FC1, direction of the gradient in radians, [0, 2 pi)
   cv::Mat hue;               // CV_32FC1, radians in [0, 2 pi) (hexcone hue; 0 for greys)
