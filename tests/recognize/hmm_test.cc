@@ -102,6 +102,17 @@ TEST(Forward, ImpossibleFrameGivesMinusInfinity) {
   EXPECT_EQ(Forward(c, e).log_likelihood, -INFINITY);
 }
 
+TEST(Forward, UnreachableFinalStateGivesMinusInfinity) {
+  // Left to right over 3 states: the last is reached after 2 steps at the earliest.
+  MarkovChain c;
+  c.log_initial = Eigen::Vector3d(0.0, -INFINITY, -INFINITY);
+  Eigen::Matrix3d p;
+  p << 0.5, 0.5, 0.0, 0.0, 0.5, 0.5, 0.0, 0.0, 1.0;
+  c.log_transition = p.array().log();
+  EXPECT_EQ(Forward(c, Eigen::MatrixXd::Zero(3, 2), 2).log_likelihood, -INFINITY);
+  EXPECT_NEAR(Forward(c, Eigen::MatrixXd::Zero(3, 3), 2).log_likelihood, std::log(0.25), 1e-12);
+}
+
 TEST(Viterbi, MatchesEnumerationOfAllPaths) {
   std::mt19937 rng(13);
   for (int trial = 0; trial < 20; ++trial) {

@@ -201,6 +201,23 @@ TEST(RecognizeOffline, FindsTheJumpsOfALongSequenceWithoutBiomech) {
   }
 }
 
+TEST(RecognizeWithFlights, FlightTooShortForEveryChainIsAnUnknownFlight) {
+  const io::AnalysisFile truth = Truth(io::Skill::kStraightJump, 780);
+  const recognize::FeatureSeries features =
+      recognize::ComputeFeatures(pipeline::BodySeriesFromAnalysisFile(truth, truth.video.fps));
+  // Two frames "in the air" while standing: no flight chain is that short.
+  const recognize::Recognition r =
+      recognize::RecognizeWithFlights(*recognize::ShippedModel(), features, {{3, 6}});
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_EQ(r.jumps.size(), 1u);
+  EXPECT_EQ(r.jumps[0].skill, "unknown");
+  EXPECT_EQ(r.jumps[0].confidence, 0.0);
+  EXPECT_EQ(r.phases[4], Phase::kFlight);
+  EXPECT_EQ(r.phases[5], Phase::kFlight);
+  EXPECT_NE(r.phases[3], Phase::kFlight);
+  EXPECT_NE(r.phases[6], Phase::kFlight);
+}
+
 TEST(OnlineRecognizer, AgreesWithOfflineDecodingAfterItsLag) {
   const io::AnalysisFile truth = Truth(io::Skill::kStraddleJump, 779);
   const BodySeries series = pipeline::BodySeriesFromAnalysisFile(truth, truth.video.fps);

@@ -11,6 +11,14 @@ namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
+// exp() of every entry with exp(-inf) = 0 exactly (Eigen's vectorised exp
+// clamps its argument near -709, so it would give 1e-308 for a forbidden
+// transition or state, and impossible paths would look merely unlikely).
+template <typename Derived>
+Eigen::MatrixXd ExactExp(const Eigen::MatrixBase<Derived>& m) {
+  return m.unaryExpr([](double v) { return std::exp(v); });
+}
+
 }  // namespace
 
 void MarkovChain::Validate() const {
@@ -37,14 +45,16 @@ ForwardResult Forward(const MarkovChain& chain, const Eigen::MatrixXd& log_emiss
   ForwardResult r;
   r.alpha.resize(n, frames);
   r.log_scale.resize(frames);
-  const Eigen::MatrixXd transition = chain.log_transition.array().exp();
-  Eigen::VectorXd predicted = chain.log_initial.array().exp();
+  const Eigen::MatrixXd transition = ExactExp(chain.log_transition);
+  Eigen::VectorXd predicted = ExactExp(chain.log_initial);
   bool impossible = false;
   for (int t = 0; t < frames; ++t) {
     if (t > 0) predicted.noalias() = transition.transpose() * r.alpha.col(t - 1);
     const double peak = log_emission.col(t).maxCoeff();
     Eigen::VectorXd a = predicted;
-    if (std::isfinite(peak)) a.array() *= (log_emission.col(t).array() - peak).exp();
+    if (std::isfinite(peak)) {
+      a.array() *= ExactExp((log_emission.col(t).array() - peak).matrix()).array();
+    }
     const double sum = std::isfinite(peak) ? a.sum() : 0.0;
     if (sum > 0.0 && std::isfinite(sum)) {
       r.alpha.col(t) = a / sum;

@@ -155,6 +155,14 @@ Recognition RecognizeWithFlights(const RecognizerModel& model, const FeatureSeri
   r.success = true;
   r.states = path.states;
   for (int t = 0; t < frames; ++t) r.phases[t] = model.states[path.states[t]].phase;
+  // A flight no chain could explain (shorter than every chain) is still a flight.
+  for (const RecognizedJump& jump : r.jumps) {
+    if (jump.chain >= 0) continue;
+    for (int t = std::max(0, jump.takeoff_frame + 1); t < std::min(frames, jump.landing_frame);
+         ++t) {
+      r.phases[t] = Phase::kFlight;
+    }
+  }
   for (RecognizedJump& jump : r.jumps) {
     int start = std::clamp(jump.takeoff_frame, 0, frames - 1);
     while (start > 0 &&
