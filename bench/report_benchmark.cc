@@ -5,12 +5,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include "../tests/report/synthetic_analysis.h"  // the tests' synthetic analysis
 #include "takeoff/report/bvh_export.h"
 #include "takeoff/report/frames_csv.h"
 #include "takeoff/report/html_report.h"
 #include "takeoff/report/overlay.h"
 #include "takeoff/report/trc.h"
-#include "../tests/report/synthetic_analysis.h"  // the tests' synthetic analysis
 
 namespace takeoff::report {
 namespace {
@@ -39,9 +39,14 @@ void BM_OverlayFrame(benchmark::State& state) {
     ++k;
   }
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel(std::to_string(renderer.output_width()) + "x" + std::to_string(renderer.output_height()));
+  state.SetLabel(std::to_string(renderer.output_width()) + "x" +
+                 std::to_string(renderer.output_height()));
 }
-BENCHMARK(BM_OverlayFrame)->Args({320, 240})->Args({640, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OverlayFrame)
+    ->Args({320, 240})
+    ->Args({640, 480})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_FramesCsv(benchmark::State& state) {
   const io::AnalysisFile a = testing::SyntheticAnalysis(Spec(320, 240, 300));

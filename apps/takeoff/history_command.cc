@@ -29,7 +29,8 @@ int RunHistory(const HistoryFlags& flags, const GlobalFlags& global) {
   std::optional<io::Skill> skill;
   if (!flags.skill.empty()) {
     skill = io::ParseSkill(flags.skill);
-    if (!skill) throw UsageError("--skill: '" + flags.skill + "' is not a skill of docs/formats.md");
+    if (!skill)
+      throw UsageError("--skill: '" + flags.skill + "' is not a skill of docs/formats.md");
   }
   const std::string path = flags.db.empty() ? report::DefaultHistoryPath() : flags.db;
   const report::HistoryDb db(path, report::HistoryDb::Mode::kExisting);
@@ -50,11 +51,13 @@ int RunHistory(const HistoryFlags& flags, const GlobalFlags& global) {
 
 Subcommand AddHistoryCommand(CLI::App& parent, const GlobalFlags& global) {
   auto flags = std::make_shared<HistoryFlags>();
-  CLI::App* app = parent.add_subcommand("history", "The athlete's progression from the history log");
+  CLI::App* app =
+      parent.add_subcommand("history", "The athlete's progression from the history log");
   app->add_option("--athlete", flags->athlete, "Only this athlete");
   app->add_option("--skill", flags->skill, "Only this skill (e.g. tuck_jump)");
-  app->add_option("--db", flags->db,
-                  "History database (default $TAKEOFF_HISTORY_DB or ~/.local/share/takeoff/history.db)");
+  app->add_option(
+      "--db", flags->db,
+      "History database (default $TAKEOFF_HISTORY_DB or ~/.local/share/takeoff/history.db)");
   app->add_option("--html", flags->html, "Also write a progression page here");
   return Subcommand{app, [flags, &global] { return RunHistory(*flags, global); }};
 }

@@ -22,12 +22,12 @@ struct ReportFlags {
   std::string analysis;
   std::string video;
   std::string out;
-  std::string camera;        // replaces the analysis' camera when given
-  std::string db;            // "" : report::DefaultHistoryPath()
+  std::string camera;  // replaces the analysis' camera when given
+  std::string db;      // "" : report::DefaultHistoryPath()
   bool no_history = false;
   bool no_overlay = false;
   std::string athlete_name = "athlete";
-  std::string date;          // "" : now
+  std::string date;  // "" : now
 };
 
 int RunReport(const ReportFlags& flags, const GlobalFlags& global) {
@@ -41,7 +41,8 @@ int RunReport(const ReportFlags& flags, const GlobalFlags& global) {
     }
     options.session_time_unix_s = *date;
   }
-  if (!flags.no_history) options.history_db = flags.db.empty() ? report::DefaultHistoryPath() : flags.db;
+  if (!flags.no_history)
+    options.history_db = flags.db.empty() ? report::DefaultHistoryPath() : flags.db;
   options.Check();
 
   io::AnalysisFile analysis = io::ReadAnalysisFile(flags.analysis);
@@ -60,16 +61,17 @@ int RunReport(const ReportFlags& flags, const GlobalFlags& global) {
 
 Subcommand AddReportCommand(CLI::App& parent, const GlobalFlags& global) {
   auto flags = std::make_shared<ReportFlags>();
-  CLI::App* app = parent.add_subcommand(
-      "report",
-      "Coach outputs of an analysis: overlay.mp4, report.html, frames.csv, .trc, .bvh; logs history");
+  CLI::App* app = parent.add_subcommand("report",
+                                        "Coach outputs of an analysis: overlay.mp4, report.html, "
+                                        "frames.csv, .trc, .bvh; logs history");
   app->add_option("--analysis", flags->analysis, "analysis.json (or truth.json) to report")
       ->required();
   app->add_option("--video", flags->video, "The analysed video")->required();
   app->add_option("--out", flags->out, "Folder for the outputs (created when missing)")->required();
   app->add_option("--camera", flags->camera, "camera.json replacing the analysis' camera");
-  app->add_option("--db", flags->db,
-                  "History database (default $TAKEOFF_HISTORY_DB or ~/.local/share/takeoff/history.db)");
+  app->add_option(
+      "--db", flags->db,
+      "History database (default $TAKEOFF_HISTORY_DB or ~/.local/share/takeoff/history.db)");
   app->add_flag("--no-history", flags->no_history, "Do not log the analysis to the history");
   app->add_flag("--no-overlay", flags->no_overlay, "Skip overlay.mp4 (and the key-frame pictures)");
   app->add_option("--athlete-name", flags->athlete_name, "The athlete's name (report and history)");

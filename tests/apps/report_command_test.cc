@@ -72,9 +72,12 @@ TEST(TakeoffHistory, TwoAnalysesOfOneAthleteShowInDateOrder) {
   const std::string b = MakeAnalysedClip(dir, "b", "tuck_jump", 2);
   const std::string db = dir.File("h.db");
   // Logged in the opposite order of their dates.
-  ASSERT_EQ(RunTakeoff(dir, ReportArgs(b, dir.File("out-b"), db, "Ann", "2026-02-01")).exit_code, 0);
-  ASSERT_EQ(RunTakeoff(dir, ReportArgs(a, dir.File("out-a"), db, "Ann", "2026-01-15")).exit_code, 0);
-  ASSERT_EQ(RunTakeoff(dir, ReportArgs(a, dir.File("out-c"), db, "Bob", "2026-01-01")).exit_code, 0);
+  ASSERT_EQ(RunTakeoff(dir, ReportArgs(b, dir.File("out-b"), db, "Ann", "2026-02-01")).exit_code,
+            0);
+  ASSERT_EQ(RunTakeoff(dir, ReportArgs(a, dir.File("out-a"), db, "Ann", "2026-01-15")).exit_code,
+            0);
+  ASSERT_EQ(RunTakeoff(dir, ReportArgs(a, dir.File("out-c"), db, "Bob", "2026-01-01")).exit_code,
+            0);
   const ProgramRun run = RunTakeoff(dir, "history --athlete Ann --db " + Quote(db) + " --html " +
                                              Quote(dir.File("progress.html")));
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -107,9 +110,9 @@ TEST(TakeoffReport, KillWhileWritingTheOverlayLeavesDatabaseAndEarlierOutputsInt
     const std::string analysis = b + "/analysis.json", video = b + "/clip.mp4";
     freopen("/dev/null", "w", stdout);
     freopen("/dev/null", "w", stderr);
-    execl(TAKEOFF_BINARY, TAKEOFF_BINARY, "-q", "report", "--analysis", analysis.c_str(),
-          "--video", video.c_str(), "--out", out.c_str(), "--db", db.c_str(), "--athlete-name",
-          "Ann", "--date", "2026-01-02", static_cast<char*>(nullptr));
+    execl(TAKEOFF_BINARY, TAKEOFF_BINARY, "-q", "report", "--analysis", analysis.c_str(), "--video",
+          video.c_str(), "--out", out.c_str(), "--db", db.c_str(), "--athlete-name", "Ann",
+          "--date", "2026-01-02", static_cast<char*>(nullptr));
     _exit(127);
   }
   // Wait until the overlay's temporary file exists: the overlay is being written.
@@ -154,7 +157,8 @@ TEST(TakeoffReport, KillWhileWritingTheOverlayLeavesDatabaseAndEarlierOutputsInt
 TEST(TakeoffReport, BadFlagsAndFilesGetOneLineAndTheirExitCode) {
   TempDir dir;
   const std::string clip = dir.File("none");
-  ProgramRun run = RunTakeoff(dir, ReportArgs(clip, dir.File("out"), dir.File("h.db"), "Ann", "2026-13-01"));
+  ProgramRun run =
+      RunTakeoff(dir, ReportArgs(clip, dir.File("out"), dir.File("h.db"), "Ann", "2026-13-01"));
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_EQ(Lines(run.err), 1) << run.err;
   EXPECT_NE(run.err.find("--date"), std::string::npos) << run.err;

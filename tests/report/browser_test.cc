@@ -35,7 +35,8 @@ int RunChromium(const std::string& chromium, const TempDir& dir, const std::stri
   const std::string command =
       "timeout 120 " + chromium +
       " --headless --no-sandbox --disable-gpu --no-first-run --allow-file-access-from-files"
-      " --user-data-dir=" + Quote(dir.File("profile")) +
+      " --user-data-dir=" +
+      Quote(dir.File("profile")) +
       " --enable-logging=stderr --v=0 --virtual-time-budget=5000 --window-size=1200,3000 " + what +
       " " + Quote(url) + " >" + Quote(out) + " 2>" + Quote(err) + " </dev/null";
   return std::system(command.c_str());
@@ -96,8 +97,10 @@ TEST(ReportInBrowser, ShowsEveryJumpCardWithoutConsoleErrors) {
   const std::string dom = Slurp(dir.File("dom.html"));
   const std::string err = Slurp(dir.File("dom.err"));
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"(cards=(\d+) shown=(\d+) images=(\d+) loaded=(\d+) plots=(\d+))")))
-      << "the harness did not report; chromium said:\n" << err;
+  ASSERT_TRUE(std::regex_search(
+      dom, m, std::regex(R"(cards=(\d+) shown=(\d+) images=(\d+) loaded=(\d+) plots=(\d+))")))
+      << "the harness did not report; chromium said:\n"
+      << err;
   EXPECT_EQ(m[1], "2");
   EXPECT_EQ(m[2], "2") << "a jump card is not shown";
   EXPECT_EQ(m[3], "6");  // take-off, apex and landing of both jumps
@@ -108,10 +111,10 @@ TEST(ReportInBrowser, ShowsEveryJumpCardWithoutConsoleErrors) {
   EXPECT_FALSE(std::regex_search(err, console, std::regex("CONSOLE[^\n]*")))
       << "console message: " << console.str();
 
-  ASSERT_EQ(RunChromium(chromium, dir, "--screenshot=" + dir.File("report.png"),
-                        "file://" + dir.File("report.html"), dir.File("shot.out"),
-                        dir.File("shot.err")),
-            0)
+  ASSERT_EQ(
+      RunChromium(chromium, dir, "--screenshot=" + dir.File("report.png"),
+                  "file://" + dir.File("report.html"), dir.File("shot.out"), dir.File("shot.err")),
+      0)
       << Slurp(dir.File("shot.err"));
   const cv::Mat shot = cv::imread(dir.File("report.png"));
   ASSERT_FALSE(shot.empty()) << "no screenshot";

@@ -1,13 +1,14 @@
 // WriteCoachOutputs: every file from an analysis and its video; a failure
 // leaves earlier outputs as they were and no half-written file.
 
+#include "takeoff/report/coach_outputs.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "takeoff/core/error.h"
 #include "takeoff/io/video_source.h"
-#include "takeoff/report/coach_outputs.h"
 #include "takeoff/report/history.h"
 #include "tests/report/synthetic_analysis.h"
 #include "tests/testing/takeoff_program.h"
@@ -27,7 +28,8 @@ TEST(WriteCoachOutputs, WritesEveryFileAndLogsTheAnalysis) {
   options.history_db = dir.File("history.db");
   int64_t progress = 0;
   options.progress = [&](int64_t done, int64_t) { progress = done; };
-  const CoachOutputSummary summary = WriteCoachOutputs(a, dir.File("clip.mp4"), dir.File("out"), options);
+  const CoachOutputSummary summary =
+      WriteCoachOutputs(a, dir.File("clip.mp4"), dir.File("out"), options);
   EXPECT_TRUE(summary.success);
   EXPECT_EQ(summary.overlay_frames, 60);
   EXPECT_EQ(progress, 60);

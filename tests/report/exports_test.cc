@@ -147,7 +147,8 @@ std::map<std::string, Eigen::Vector3d> BvhPositions(const io::BvhMotion& bvh, in
   std::vector<Eigen::Isometry3d> world;
   io::BvhWorldTransforms(bvh, frame, &world);
   std::map<std::string, Eigen::Vector3d> positions;
-  for (size_t j = 0; j < bvh.joints.size(); ++j) positions[bvh.joints[j].name] = world[j].translation();
+  for (size_t j = 0; j < bvh.joints.size(); ++j)
+    positions[bvh.joints[j].name] = world[j].translation();
   return positions;
 }
 

@@ -1,11 +1,12 @@
 // The history database: versioned schema, WAL, one transaction per
 // analysis, date order, filters, refusing files it must not touch.
 
+#include "takeoff/report/history.h"
+
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include "takeoff/core/error.h"
-#include "takeoff/report/history.h"
 #include "takeoff/report/history_page.h"
 #include "tests/report/synthetic_analysis.h"
 #include "tests/testing/takeoff_program.h"
@@ -22,7 +23,8 @@ std::string Pragma(const std::string& path, const std::string& pragma) {
   sqlite3_stmt* stmt = nullptr;
   EXPECT_EQ(sqlite3_prepare_v2(db, ("PRAGMA " + pragma).c_str(), -1, &stmt, nullptr), SQLITE_OK);
   std::string value;
-  if (sqlite3_step(stmt) == SQLITE_ROW) value = reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0));
+  if (sqlite3_step(stmt) == SQLITE_ROW)
+    value = reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0));
   sqlite3_finalize(stmt);
   sqlite3_close(db);
   return value;

@@ -1,9 +1,10 @@
 // report.html: self-contained, one card per jump with every formats.md
 // metric and its confidence, pictures, plots, warnings where tracking failed.
 
+#include "takeoff/report/html_report.h"
+
 #include <gtest/gtest.h>
 
-#include "takeoff/report/html_report.h"
 #include "takeoff/report/svg_plot.h"
 #include "tests/report/synthetic_analysis.h"
 
@@ -28,12 +29,26 @@ TEST(ReportHtml, OneCardPerJumpWithEveryFormatsMetric) {
   const std::string html = ReportHtml(a, Page());
   EXPECT_EQ(Count(html, "<section class=\"jump-card\""), 2);
   EXPECT_NE(html.find("id=\"jump-2\""), std::string::npos);
-  for (const char* field :
-       {"skill", "skill_confidence", "start_frame", "takeoff_frame", "landing_frame", "end_frame",
-        "takeoff_time_s", "landing_time_s", "flight_time_s", "takeoff_velocity_mps",
-        "takeoff_speed_mps", "takeoff_angle_deg", "height_m", "height_from_flight_time_m",
-        "com_peak_height_m", "distance_m", "somersault_deg", "twist_deg", "max_split_deg",
-        "base_of_support_at_takeoff_m"}) {
+  for (const char* field : {"skill",
+                            "skill_confidence",
+                            "start_frame",
+                            "takeoff_frame",
+                            "landing_frame",
+                            "end_frame",
+                            "takeoff_time_s",
+                            "landing_time_s",
+                            "flight_time_s",
+                            "takeoff_velocity_mps",
+                            "takeoff_speed_mps",
+                            "takeoff_angle_deg",
+                            "height_m",
+                            "height_from_flight_time_m",
+                            "com_peak_height_m",
+                            "distance_m",
+                            "somersault_deg",
+                            "twist_deg",
+                            "max_split_deg",
+                            "base_of_support_at_takeoff_m"}) {
     EXPECT_EQ(Count(html, std::string("<code>") + field + "</code>"), 2) << field;
   }
   EXPECT_NE(html.find("Ann Example"), std::string::npos);
@@ -109,7 +124,9 @@ TEST(SvgPlot, EscapesText) {
 }
 
 TEST(Base64, MatchesRfc4648Vectors) {
-  const auto b = [](std::string s) { return Base64(std::vector<unsigned char>(s.begin(), s.end())); };
+  const auto b = [](std::string s) {
+    return Base64(std::vector<unsigned char>(s.begin(), s.end()));
+  };
   EXPECT_EQ(b(""), "");
   EXPECT_EQ(b("f"), "Zg==");
   EXPECT_EQ(b("fo"), "Zm8=");

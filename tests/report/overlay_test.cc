@@ -1,10 +1,11 @@
 // The overlay picture: its size at small and large videos, the body drawn
 // where the camera sees it, nothing drawn for a lost frame, bad frames refused.
 
+#include "takeoff/report/overlay.h"
+
 #include <gtest/gtest.h>
 
 #include "takeoff/core/error.h"
-#include "takeoff/report/overlay.h"
 #include "tests/report/synthetic_analysis.h"
 
 namespace takeoff::report {
@@ -13,7 +14,9 @@ namespace {
 using testing::SyntheticAnalysis;
 using testing::SyntheticAnalysisSpec;
 
-cv::Mat Grey(int width, int height) { return cv::Mat(height, width, CV_8UC3, cv::Scalar(100, 100, 100)); }
+cv::Mat Grey(int width, int height) {
+  return cv::Mat(height, width, CV_8UC3, cv::Scalar(100, 100, 100));
+}
 
 double MeanAbsDiff(const cv::Mat& a, const cv::Mat& b) {
   cv::Mat diff;
@@ -69,7 +72,8 @@ TEST(OverlayRenderer, LostFrameDrawsNoBody) {
   cv::Mat with_body, without_body;
   tracked.Draw(5, Grey(320, 240), &a.frames[5], nullptr, 0, &with_body);
   lost.Draw(6, Grey(320, 240), &a.frames[6], nullptr, 0, &without_body);
-  const Eigen::Vector3d thigh = 0.5 * ((*a.frames[5].keypoints_3d)[1] + (*a.frames[5].keypoints_3d)[2]);
+  const Eigen::Vector3d thigh =
+      0.5 * ((*a.frames[5].keypoints_3d)[1] + (*a.frames[5].keypoints_3d)[2]);
   const Eigen::Vector2d px = *camera.Project(thigh) * 2.0;
   EXPECT_EQ(without_body.at<cv::Vec3b>(static_cast<int>(px.y()), static_cast<int>(px.x())),
             cv::Vec3b(100, 100, 100));

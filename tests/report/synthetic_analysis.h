@@ -26,9 +26,9 @@ struct SyntheticAnalysisSpec {
   double fps = 30.0;
   int takeoff_frame = 20;
   int landing_frame = 40;
-  double somersault_deg = 60.0;   // rotation over the flight
-  std::set<int> lost_frames;      // status "lost", null pose
-  std::set<int> unsure_frames;    // tracked with confidence 0.3
+  double somersault_deg = 60.0;  // rotation over the flight
+  std::set<int> lost_frames;     // status "lost", null pose
+  std::set<int> unsure_frames;   // tracked with confidence 0.3
   int video_width = 320;
   int video_height = 240;
 };
@@ -54,8 +54,13 @@ inline io::AnalysisFile SyntheticAnalysis(const SyntheticAnalysisSpec& spec = {}
   a.video = {"clip.mp4", spec.fps, spec.video_width, spec.video_height, spec.num_frames};
   a.camera = SyntheticCamera(spec);
   a.athlete = {1.70, 60.0, io::Sex::kFemale};
-  const Camera camera(CameraIntrinsics{spec.video_width, spec.video_height, a.camera.fx, a.camera.fy,
-                                       a.camera.cx, a.camera.cy, {0, 0, 0, 0, 0}},
+  const Camera camera(CameraIntrinsics{spec.video_width,
+                                       spec.video_height,
+                                       a.camera.fx,
+                                       a.camera.fy,
+                                       a.camera.cx,
+                                       a.camera.cy,
+                                       {0, 0, 0, 0, 0}},
                       CameraPose{1.1, -4.0 * std::numbers::pi / 180.0, 0.0});
   const double t0 = spec.takeoff_frame / spec.fps, t1 = spec.landing_frame / spec.fps;
   const double flight = t1 - t0;
@@ -94,7 +99,8 @@ inline io::AnalysisFile SyntheticAnalysis(const SyntheticAnalysisSpec& spec = {}
       local[base] = Vector3d(0, y, 0);
       local[base + 1] = local[base] + 0.45 * down(hip);
       local[base + 2] = local[base + 1] + 0.42 * down(hip - knee);
-      local[base + 3] = local[base + 2] + 0.15 * Vector3d(std::cos(hip - knee), 0, std::sin(hip - knee));
+      local[base + 3] =
+          local[base + 2] + 0.15 * Vector3d(std::cos(hip - knee), 0, std::sin(hip - knee));
     }
     local[9] = Vector3d(0, 0, 0.5);
     local[10] = local[9] + Vector3d(0, 0, 0.18);
@@ -118,7 +124,8 @@ inline io::AnalysisFile SyntheticAnalysis(const SyntheticAnalysisSpec& spec = {}
     f.phase = in_flight ? io::Phase::kFlight : t <= t0 ? io::Phase::kStand : io::Phase::kLanding;
     const ReportedAnglesDeg angles = JointAnglesDegFromKeypoints(kp3);
     for (int i = 0; i < kNumReportedAngles; ++i) {
-      if (std::isfinite(angles[i])) f.joint_angles_deg[std::string(kReportedAngleNames[i])] = angles[i];
+      if (std::isfinite(angles[i]))
+        f.joint_angles_deg[std::string(kReportedAngleNames[i])] = angles[i];
     }
   }
   io::JumpRecord j;
@@ -144,7 +151,8 @@ inline io::AnalysisFile SyntheticAnalysis(const SyntheticAnalysisSpec& spec = {}
   for (double angle = 20.0; angle <= 80.0; angle += 5.0) {
     const double v = j.takeoff_speed_mps;
     const double up = v * std::sin(angle * deg), across = v * std::cos(angle * deg);
-    j.what_if.push_back({angle, up * up / (2 * kGravity), across * 2 * up / kGravity, 2 * up / kGravity});
+    j.what_if.push_back(
+        {angle, up * up / (2 * kGravity), across * 2 * up / kGravity, 2 * up / kGravity});
   }
   j.optimum_angle_deg = 80.0;
   j.advice = "Jump more steeply.";

@@ -51,8 +51,8 @@ BodySeries BodySeriesOf(const io::AnalysisFile& analysis, const FrameTable& tabl
 // frames each metric rests on, a missing or lost frame counting 0.
 struct JumpConfidence {
   double takeoff = 0.0;  // frames takeoff_frame-2 .. takeoff_frame+2 (velocity, angle, speed)
-  double flight = 0.0;   // frames takeoff_frame .. landing_frame (height, distance, rotation, split)
-  double skill = 0.0;    // skill_confidence
+  double flight = 0.0;  // frames takeoff_frame .. landing_frame (height, distance, rotation, split)
+  double skill = 0.0;   // skill_confidence
   int64_t num_lost_flight_frames = 0;  // missing or lost frames in the flight
 };
 

@@ -1,13 +1,12 @@
 #include "takeoff/report/bvh_export.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "takeoff/core/error.h"
 #include "takeoff/io/atomic_file.h"
@@ -32,9 +31,9 @@ enum class Orient {
 
 struct JointSpec {
   const char* name;
-  int parent;          // index in kJoints, kNone for the root
-  int keypoint;        // the keypoint at the joint, for helpers their parent's
-  Vector3d rest_dir;   // direction of the offset from the parent, rest pose
+  int parent;         // index in kJoints, kNone for the root
+  int keypoint;       // the keypoint at the joint, for helpers their parent's
+  Vector3d rest_dir;  // direction of the offset from the parent, rest pose
   Orient orient;
   int child_keypoint;  // kSwing: the keypoint the bone points to
 };
@@ -44,24 +43,36 @@ constexpr int K(Keypoint k) { return static_cast<int>(k); }
 // Order: parents before children (the BVH nesting is written from it).
 const std::vector<JointSpec>& Joints() {
   static const std::vector<JointSpec> joints = {
-      {"pelvis", kNone, K(Keypoint::kPelvis), Vector3d::Zero(), Orient::kFrame, kNone},          // 0
-      {"l_hip", 0, K(Keypoint::kLeftHip), Vector3d::UnitX(), Orient::kSwing, K(Keypoint::kLeftKnee)},
-      {"l_knee", 1, K(Keypoint::kLeftKnee), -Vector3d::UnitY(), Orient::kSwing, K(Keypoint::kLeftAnkle)},
-      {"l_ankle", 2, K(Keypoint::kLeftAnkle), -Vector3d::UnitY(), Orient::kSwing, K(Keypoint::kLeftToe)},
+      {"pelvis", kNone, K(Keypoint::kPelvis), Vector3d::Zero(), Orient::kFrame, kNone},  // 0
+      {"l_hip", 0, K(Keypoint::kLeftHip), Vector3d::UnitX(), Orient::kSwing,
+       K(Keypoint::kLeftKnee)},
+      {"l_knee", 1, K(Keypoint::kLeftKnee), -Vector3d::UnitY(), Orient::kSwing,
+       K(Keypoint::kLeftAnkle)},
+      {"l_ankle", 2, K(Keypoint::kLeftAnkle), -Vector3d::UnitY(), Orient::kSwing,
+       K(Keypoint::kLeftToe)},
       {"l_toe", 3, K(Keypoint::kLeftToe), Vector3d::UnitZ(), Orient::kInherit, kNone},
-      {"r_hip", 0, K(Keypoint::kRightHip), -Vector3d::UnitX(), Orient::kSwing, K(Keypoint::kRightKnee)},
-      {"r_knee", 5, K(Keypoint::kRightKnee), -Vector3d::UnitY(), Orient::kSwing, K(Keypoint::kRightAnkle)},
-      {"r_ankle", 6, K(Keypoint::kRightAnkle), -Vector3d::UnitY(), Orient::kSwing, K(Keypoint::kRightToe)},
+      {"r_hip", 0, K(Keypoint::kRightHip), -Vector3d::UnitX(), Orient::kSwing,
+       K(Keypoint::kRightKnee)},
+      {"r_knee", 5, K(Keypoint::kRightKnee), -Vector3d::UnitY(), Orient::kSwing,
+       K(Keypoint::kRightAnkle)},
+      {"r_ankle", 6, K(Keypoint::kRightAnkle), -Vector3d::UnitY(), Orient::kSwing,
+       K(Keypoint::kRightToe)},
       {"r_toe", 7, K(Keypoint::kRightToe), Vector3d::UnitZ(), Orient::kInherit, kNone},
-      {"spine", 0, K(Keypoint::kPelvis), Vector3d::Zero(), Orient::kSwing, K(Keypoint::kNeck)},  // 9
-      {"neck", 9, K(Keypoint::kNeck), Vector3d::UnitY(), Orient::kFrame, kNone},                 // 10
-      {"skull", 10, K(Keypoint::kNeck), Vector3d::Zero(), Orient::kSwing, K(Keypoint::kHead)},   // 11
+      {"spine", 0, K(Keypoint::kPelvis), Vector3d::Zero(), Orient::kSwing,
+       K(Keypoint::kNeck)},                                                       // 9
+      {"neck", 9, K(Keypoint::kNeck), Vector3d::UnitY(), Orient::kFrame, kNone},  // 10
+      {"skull", 10, K(Keypoint::kNeck), Vector3d::Zero(), Orient::kSwing,
+       K(Keypoint::kHead)},  // 11
       {"head", 11, K(Keypoint::kHead), Vector3d::UnitY(), Orient::kInherit, kNone},
-      {"l_shoulder", 10, K(Keypoint::kLeftShoulder), Vector3d::UnitX(), Orient::kSwing, K(Keypoint::kLeftElbow)},
-      {"l_elbow", 13, K(Keypoint::kLeftElbow), -Vector3d::UnitY(), Orient::kSwing, K(Keypoint::kLeftWrist)},
+      {"l_shoulder", 10, K(Keypoint::kLeftShoulder), Vector3d::UnitX(), Orient::kSwing,
+       K(Keypoint::kLeftElbow)},
+      {"l_elbow", 13, K(Keypoint::kLeftElbow), -Vector3d::UnitY(), Orient::kSwing,
+       K(Keypoint::kLeftWrist)},
       {"l_wrist", 14, K(Keypoint::kLeftWrist), -Vector3d::UnitY(), Orient::kInherit, kNone},
-      {"r_shoulder", 10, K(Keypoint::kRightShoulder), -Vector3d::UnitX(), Orient::kSwing, K(Keypoint::kRightElbow)},
-      {"r_elbow", 16, K(Keypoint::kRightElbow), -Vector3d::UnitY(), Orient::kSwing, K(Keypoint::kRightWrist)},
+      {"r_shoulder", 10, K(Keypoint::kRightShoulder), -Vector3d::UnitX(), Orient::kSwing,
+       K(Keypoint::kRightElbow)},
+      {"r_elbow", 16, K(Keypoint::kRightElbow), -Vector3d::UnitY(), Orient::kSwing,
+       K(Keypoint::kRightWrist)},
       {"r_wrist", 17, K(Keypoint::kRightWrist), -Vector3d::UnitY(), Orient::kInherit, kNone},
   };
   return joints;
@@ -124,8 +135,9 @@ void Rotations(const std::array<Vector3d, kNumKeypoints>& p, const std::vector<M
     switch (joint.orient) {
       case Orient::kFrame: {
         const bool pelvis = joint.keypoint == K(Keypoint::kPelvis);
-        const Vector3d lateral = pelvis ? p[K(Keypoint::kLeftHip)] - p[K(Keypoint::kRightHip)]
-                                        : p[K(Keypoint::kLeftShoulder)] - p[K(Keypoint::kRightShoulder)];
+        const Vector3d lateral =
+            pelvis ? p[K(Keypoint::kLeftHip)] - p[K(Keypoint::kRightHip)]
+                   : p[K(Keypoint::kLeftShoulder)] - p[K(Keypoint::kRightShoulder)];
         const Vector3d up = pelvis ? p[K(Keypoint::kNeck)] - p[K(Keypoint::kPelvis)]
                                    : p[K(Keypoint::kHead)] - p[K(Keypoint::kNeck)];
         const std::optional<Matrix3d> frame = FrameFrom(lateral, up);
@@ -175,7 +187,8 @@ std::string BvhText(const io::AnalysisFile& analysis) {
     for (int m = 0; m < kNumKeypoints; ++m) pose[m] = OpenSimFromWorld((*frame->keypoints_3d)[m]);
     poses[static_cast<size_t>(k)] = pose;
   }
-  const auto first = std::find_if(poses.begin(), poses.end(), [](const auto& p) { return p.has_value(); });
+  const auto first =
+      std::find_if(poses.begin(), poses.end(), [](const auto& p) { return p.has_value(); });
   if (first == poses.end()) throw InputError("no frame has a tracked 3D pose to export as BVH");
 
   // Bone lengths: median distance from the parent's keypoint.
@@ -199,9 +212,10 @@ std::string BvhText(const io::AnalysisFile& analysis) {
     text += indent + (joint.parent == kNone ? "ROOT " : "JOINT ") + joint.name + "\n";
     text += indent + "{\n";
     text += indent + "  OFFSET " + Vec(joint.rest_dir * length[j]) + "\n";
-    text += indent + (joint.parent == kNone
-                          ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-                          : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+    text +=
+        indent + (joint.parent == kNone
+                      ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                      : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
     bool leaf = true;
     for (size_t c = 0; c < joints.size(); ++c) {
       if (joints[c].parent == j) {
@@ -232,10 +246,12 @@ std::string BvhText(const io::AnalysisFile& analysis) {
     Rotations(pose, previous, &global);
     std::string line = Vec(pose[K(Keypoint::kPelvis)]);
     for (size_t j = 0; j < joints.size(); ++j) {
-      const Matrix3d parent = joints[j].parent == kNone ? Matrix3d::Identity() : global[joints[j].parent];
+      const Matrix3d parent =
+          joints[j].parent == kNone ? Matrix3d::Identity() : global[joints[j].parent];
       const Matrix3d local = parent.transpose() * global[j];
       const Vector3d zxy = local.eulerAngles(2, 0, 1) * kDegPerRad;
-      line += " " + Vec(zxy);
+      line += ' ';  // piecewise: `" " + std::string` trips GCC 12's false -Wrestrict
+      line += Vec(zxy);
     }
     text += line + "\n";
     previous = global;

@@ -1,8 +1,8 @@
 #include "takeoff/report/coach_outputs.h"
 
 #include <chrono>
-#include <memory>
 #include <ctime>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -100,14 +100,14 @@ CoachOutputSummary WriteCoachOutputs(const io::AnalysisFile& analysis,
   options.Check();
   const FrameTable table(analysis);
   if (!(analysis.video.fps > 0.0)) {
-    throw InputError("the analysis has no frame rate (video.fps = " +
-                     std::to_string(analysis.video.fps) + ")");
+    throw InputError(
+        "the analysis has no frame rate (video.fps = " + std::to_string(analysis.video.fps) + ")");
   }
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (!std::filesystem::is_directory(out_dir)) {
-    throw Error(ExitCode::kFailure, "cannot create the output folder '" + out_dir.string() +
-                                        "': " + ec.message());
+    throw Error(ExitCode::kFailure,
+                "cannot create the output folder '" + out_dir.string() + "': " + ec.message());
   }
   // Opened first so a bad database fails before the long work; written last.
   std::unique_ptr<HistoryDb> db;

@@ -46,11 +46,11 @@ struct CoachOutputOptions {
   io::VideoSinkOptions video;
   FramesCsvOptions csv;
   HtmlReportOptions html;
-  std::string athlete_name = "athlete";          // shown in the report and logged
-  std::optional<int64_t> session_time_unix_s;    // session date; unset: now
-  std::optional<std::string> history_db;         // log the analysis here; unset: no log
-  bool write_overlay = true;                     // false: no overlay.mp4, no key frames
-  int key_frame_width = 480;                     // width of the embedded key frames, pixels
+  std::string athlete_name = "athlete";        // shown in the report and logged
+  std::optional<int64_t> session_time_unix_s;  // session date; unset: now
+  std::optional<std::string> history_db;       // log the analysis here; unset: no log
+  bool write_overlay = true;                   // false: no overlay.mp4, no key frames
+  int key_frame_width = 480;                   // width of the embedded key frames, pixels
   // Called after each overlay frame with (frames done, frames expected); may be empty.
   std::function<void(int64_t, int64_t)> progress;
   void Check() const;  // throws InvalidOptions naming the field
@@ -59,13 +59,13 @@ struct CoachOutputOptions {
 // What WriteCoachOutputs() did.
 struct CoachOutputSummary {
   bool success = false;
-  std::string message;                  // one line
-  std::vector<std::string> files;       // paths written, in order
-  int64_t overlay_frames = 0;           // frames of overlay.mp4
-  int64_t video_frames_read = 0;        // frames decoded from the video
-  std::optional<int64_t> session_id;    // history row, when logged
-  double overlay_s = 0.0;               // wall time of the overlay pass
-  double elapsed_s = 0.0;               // wall time in all
+  std::string message;                // one line
+  std::vector<std::string> files;     // paths written, in order
+  int64_t overlay_frames = 0;         // frames of overlay.mp4
+  int64_t video_frames_read = 0;      // frames decoded from the video
+  std::optional<int64_t> session_id;  // history row, when logged
+  double overlay_s = 0.0;             // wall time of the overlay pass
+  double elapsed_s = 0.0;             // wall time in all
 };
 
 // Writes the coach outputs (see above). Throws InvalidOptions on bad

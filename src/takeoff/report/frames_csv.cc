@@ -17,9 +17,9 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 // One channel of the motion vector as it appears in the file.
 struct Channel {
-  std::string name;   // column stem
-  std::string unit;   // "deg" or "m"
-  double scale = 1;   // file units per code unit
+  std::string name;  // column stem
+  std::string unit;  // "deg" or "m"
+  double scale = 1;  // file units per code unit
 };
 
 std::vector<Channel> Channels() {
@@ -27,7 +27,8 @@ std::vector<Channel> Channels() {
   for (const std::string_view name : kReportedAngleNames) {
     channels.push_back({std::string(name), "deg", kDegPerRad});
   }
-  for (const char* axis : {"x", "y", "z"}) channels.push_back({std::string("root_") + axis, "m", 1});
+  for (const char* axis : {"x", "y", "z"})
+    channels.push_back({std::string("root_") + axis, "m", 1});
   for (const char* axis : {"x", "y", "z"}) {
     channels.push_back({std::string("root_rotation_") + axis, "deg", kDegPerRad});
   }

@@ -109,8 +109,8 @@ class Statement {
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw Error(ExitCode::kFailure, "history database '" + path_ + "': " +
-                                        sqlite3_errmsg(sqlite3_db_handle(stmt_)));
+    throw Error(ExitCode::kFailure,
+                "history database '" + path_ + "': " + sqlite3_errmsg(sqlite3_db_handle(stmt_)));
   }
   double Double(int c) const { return sqlite3_column_double(stmt_, c); }
   int64_t Int(int c) const { return sqlite3_column_int64(stmt_, c); }
@@ -155,8 +155,8 @@ std::optional<int64_t> ParseIsoUtc(const std::string& text) {
   if (s.size() == 10) {
     ok = std::sscanf(s.c_str(), "%4d-%2d-%2d%n", &year, &month, &day, &used) == 3;
   } else if (s.size() == 16) {
-    ok = std::sscanf(s.c_str(), "%4d-%2d-%2d%c%2d:%2d%n", &year, &month, &day, &sep, &hour,
-                     &minute, &used) == 6;
+    ok = std::sscanf(s.c_str(), "%4d-%2d-%2d%c%2d:%2d%n", &year, &month, &day, &sep, &hour, &minute,
+                     &used) == 6;
   } else if (s.size() == 19) {
     ok = std::sscanf(s.c_str(), "%4d-%2d-%2d%c%2d:%2d:%2d%n", &year, &month, &day, &sep, &hour,
                      &minute, &second, &used) == 7;
@@ -195,8 +195,8 @@ HistoryDb::HistoryDb(const std::string& path, Mode mode) : path_(path) {
     const fs::path parent = fs::path(path).parent_path();
     if (!parent.empty()) fs::create_directories(parent, ec);
   }
-  const int flags = mode == Mode::kCreate ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE
-                                          : SQLITE_OPEN_READWRITE;
+  const int flags =
+      mode == Mode::kCreate ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READWRITE;
   if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
@@ -294,12 +294,13 @@ int64_t HistoryDb::LogAnalysis(const SessionInfo& session, const io::AnalysisFil
     }
     int64_t session_id = 0;
     {
-      Statement insert(db_,
-                       "INSERT INTO sessions(athlete_id, analysed_at, analysed_at_unix_s, logged_at,"
-                       " clip_path, outputs_dir, video_fps, video_width, video_height, video_frames,"
-                       " athlete_height_m, athlete_mass_kg, athlete_sex, num_frames, num_lost_frames,"
-                       " takeoff_version) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
-                       path_);
+      Statement insert(
+          db_,
+          "INSERT INTO sessions(athlete_id, analysed_at, analysed_at_unix_s, logged_at,"
+          " clip_path, outputs_dir, video_fps, video_width, video_height, video_frames,"
+          " athlete_height_m, athlete_mass_kg, athlete_sex, num_frames, num_lost_frames,"
+          " takeoff_version) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+          path_);
       int i = 1;
       insert.Bind(i++, athlete_id);
       insert.Bind(i++, IsoUtc(session.analysed_at_unix_s));
@@ -359,9 +360,18 @@ int64_t HistoryDb::LogAnalysis(const SessionInfo& session, const io::AnalysisFil
       insert.Bind(i++, j.twist_deg);
       insert.Bind(i++, j.max_split_deg);
       insert.Bind(i++, j.base_of_support_at_takeoff_m);
-      if (j.optimum_angle_deg) insert.Bind(i++, *j.optimum_angle_deg); else insert.BindNull(i++);
-      if (j.rests_on_lost_frames) insert.Bind(i++, *j.rests_on_lost_frames ? 1 : 0); else insert.BindNull(i++);
-      if (j.num_lost_flight_frames) insert.Bind(i++, *j.num_lost_flight_frames); else insert.BindNull(i++);
+      if (j.optimum_angle_deg)
+        insert.Bind(i++, *j.optimum_angle_deg);
+      else
+        insert.BindNull(i++);
+      if (j.rests_on_lost_frames)
+        insert.Bind(i++, *j.rests_on_lost_frames ? 1 : 0);
+      else
+        insert.BindNull(i++);
+      if (j.num_lost_flight_frames)
+        insert.Bind(i++, *j.num_lost_flight_frames);
+      else
+        insert.BindNull(i++);
       insert.Bind(i++, confidence.takeoff);
       insert.Bind(i++, confidence.flight);
       insert.Step();
@@ -390,8 +400,14 @@ std::vector<HistoryJump> HistoryDb::Jumps(const std::optional<std::string>& athl
       " WHERE (?1 IS NULL OR a.name = ?1) AND (?2 IS NULL OR j.skill = ?2)"
       " ORDER BY s.analysed_at_unix_s, s.id, j.jump_index";
   Statement stmt(db_, sql, path_);
-  if (athlete) stmt.Bind(1, *athlete); else stmt.BindNull(1);
-  if (skill) stmt.Bind(2, std::string(io::SkillName(*skill))); else stmt.BindNull(2);
+  if (athlete)
+    stmt.Bind(1, *athlete);
+  else
+    stmt.BindNull(1);
+  if (skill)
+    stmt.Bind(2, std::string(io::SkillName(*skill)));
+  else
+    stmt.BindNull(2);
   std::vector<HistoryJump> jumps;
   while (stmt.Step()) {
     HistoryJump h;
@@ -445,11 +461,14 @@ std::vector<HistorySession> HistoryDb::Sessions(const std::optional<std::string>
                  " FROM sessions s JOIN athletes a ON s.athlete_id = a.id"
                  " WHERE (?1 IS NULL OR a.name = ?1) ORDER BY s.analysed_at_unix_s, s.id",
                  path_);
-  if (athlete) stmt.Bind(1, *athlete); else stmt.BindNull(1);
+  if (athlete)
+    stmt.Bind(1, *athlete);
+  else
+    stmt.BindNull(1);
   std::vector<HistorySession> sessions;
   while (stmt.Step()) {
-    sessions.push_back({stmt.Int(0), stmt.Text(1), stmt.Text(2), stmt.Text(3),
-                        static_cast<int>(stmt.Int(4))});
+    sessions.push_back(
+        {stmt.Int(0), stmt.Text(1), stmt.Text(2), stmt.Text(3), static_cast<int>(stmt.Int(4))});
   }
   return sessions;
 }

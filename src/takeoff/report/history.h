@@ -28,10 +28,10 @@ std::string DefaultHistoryPath();
 
 // What is logged with an analysis besides its jumps.
 struct SessionInfo {
-  std::string athlete;            // name, not empty
-  int64_t analysed_at_unix_s = 0; // date of the session (UTC seconds)
-  std::string clip;               // the video (as given)
-  std::string outputs_dir;        // where the coach outputs went ("" if none)
+  std::string athlete;             // name, not empty
+  int64_t analysed_at_unix_s = 0;  // date of the session (UTC seconds)
+  std::string clip;                // the video (as given)
+  std::string outputs_dir;         // where the coach outputs went ("" if none)
 };
 
 // One jump of the history with its session.
@@ -41,8 +41,8 @@ struct HistoryJump {
   int64_t analysed_at_unix_s = 0;
   std::string analysed_at;  // ISO 8601 UTC, "2026-12-18T00:15:00Z"
   std::string clip;
-  int jump_index = 0;       // 0-based within its session
-  io::JumpRecord jump;      // every formats.md metric (what_if not kept)
+  int jump_index = 0;               // 0-based within its session
+  io::JumpRecord jump;              // every formats.md metric (what_if not kept)
   double takeoff_confidence = 0.0;  // see analysis_series.h JumpConfidence
   double flight_confidence = 0.0;
 };

@@ -32,30 +32,33 @@ std::string HistoryTable(const std::vector<HistoryJump>& jumps) {
                   h.analysed_at.c_str(), h.athlete.c_str(),
                   std::string(io::SkillName(j.skill)).c_str(), j.height_m, j.flight_time_s,
                   j.takeoff_angle_deg, j.takeoff_speed_mps, j.distance_m, j.somersault_deg,
-                  j.twist_deg, j.max_split_deg, 100.0 * std::min(h.takeoff_confidence, h.flight_confidence),
-                  h.clip.c_str());
+                  j.twist_deg, j.max_split_deg,
+                  100.0 * std::min(h.takeoff_confidence, h.flight_confidence), h.clip.c_str());
     text += line;
   }
   return text;
 }
 
 std::string HistoryHtml(const std::vector<HistoryJump>& jumps, const std::string& title) {
-  std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-                     "<link rel=\"icon\" href=\"data:,\">\n<title>takeoff history: " +
-                     HtmlEscape(title) + "</title>\n<style>" + PageStyle() +
-                     "</style>\n</head>\n<body>\n<header><h1>" + HtmlEscape(title) +
-                     "</h1><div class=\"session\">Progression over " +
-                     std::to_string(jumps.size()) + " logged jumps</div></header>\n<main>\n";
+  std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<link rel=\"icon\" href=\"data:,\">\n<title>takeoff history: " +
+      HtmlEscape(title) + "</title>\n<style>" + PageStyle() +
+      "</style>\n</head>\n<body>\n<header><h1>" + HtmlEscape(title) +
+      "</h1><div class=\"session\">Progression over " + std::to_string(jumps.size()) +
+      " logged jumps</div></header>\n<main>\n";
   // Plots per skill, x = days since the first session.
   std::map<std::string, std::vector<const HistoryJump*>> by_skill;
-  for (const HistoryJump& h : jumps) by_skill[std::string(io::SkillName(h.jump.skill))].push_back(&h);
+  for (const HistoryJump& h : jumps)
+    by_skill[std::string(io::SkillName(h.jump.skill))].push_back(&h);
   const int64_t t0 = jumps.empty() ? 0 : jumps.front().analysed_at_unix_s;
   for (const auto& [skill, list] : by_skill) {
     html += "<section class=\"skill-progress\" data-skill=\"" + HtmlEscape(skill) + "\"><h2>" +
             HtmlEscape(skill) + "</h2>";
     SvgPlot metres;
     metres.title = skill + ": height and distance";
-    metres.x_label = "days since " + (jumps.empty() ? std::string() : jumps.front().analysed_at.substr(0, 10));
+    metres.x_label =
+        "days since " + (jumps.empty() ? std::string() : jumps.front().analysed_at.substr(0, 10));
     metres.y_label = "metres";
     SvgSeries height{"height", "#1f77b4", {}, {}, false, true};
     SvgSeries distance{"distance", "#ff7f0e", {}, {}, false, true};
@@ -80,18 +83,20 @@ std::string HistoryHtml(const std::vector<HistoryJump>& jumps, const std::string
     angle.series = {takeoff, optimum};
     html += SvgPlotText(metres) + SvgPlotText(angle) + "</section>\n";
   }
-  html += "<section><h2>Every jump</h2><table><tr><th>date</th><th>athlete</th><th>skill</th>"
-          "<th>height</th><th>flight</th><th>angle</th><th>speed</th><th>distance</th>"
-          "<th>somersault</th><th>twist</th><th>split</th><th>clip</th></tr>\n";
+  html +=
+      "<section><h2>Every jump</h2><table><tr><th>date</th><th>athlete</th><th>skill</th>"
+      "<th>height</th><th>flight</th><th>angle</th><th>speed</th><th>distance</th>"
+      "<th>somersault</th><th>twist</th><th>split</th><th>clip</th></tr>\n";
   for (const HistoryJump& h : jumps) {
     const io::JumpRecord& j = h.jump;
     html += "<tr><td>" + HtmlEscape(h.analysed_at) + "</td><td>" + HtmlEscape(h.athlete) +
             "</td><td>" + HtmlEscape(std::string(io::SkillName(j.skill))) + "</td><td>" +
             Fmt("%.3f m", j.height_m) + "</td><td>" + Fmt("%.3f s", j.flight_time_s) + "</td><td>" +
-            Fmt("%.1f deg", j.takeoff_angle_deg) + "</td><td>" + Fmt("%.2f m/s", j.takeoff_speed_mps) +
-            "</td><td>" + Fmt("%.3f m", j.distance_m) + "</td><td>" + Fmt("%.0f", j.somersault_deg) +
-            "</td><td>" + Fmt("%.0f", j.twist_deg) + "</td><td>" + Fmt("%.0f", j.max_split_deg) +
-            "</td><td><code>" + HtmlEscape(h.clip) + "</code></td></tr>\n";
+            Fmt("%.1f deg", j.takeoff_angle_deg) + "</td><td>" +
+            Fmt("%.2f m/s", j.takeoff_speed_mps) + "</td><td>" + Fmt("%.3f m", j.distance_m) +
+            "</td><td>" + Fmt("%.0f", j.somersault_deg) + "</td><td>" + Fmt("%.0f", j.twist_deg) +
+            "</td><td>" + Fmt("%.0f", j.max_split_deg) + "</td><td><code>" + HtmlEscape(h.clip) +
+            "</code></td></tr>\n";
   }
   html += "</table></section>\n</main>\n</body>\n</html>\n";
   return html;

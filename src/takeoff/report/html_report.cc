@@ -50,7 +50,8 @@ std::string Image(const KeyFrameImage& image, const std::string& caption, double
             Base64(image.jpeg) + "\">";
   }
   html += "<figcaption>" + HtmlEscape(caption) + " &middot; frame " + std::to_string(image.frame) +
-          Fmt(" &middot; %.2f s", static_cast<double>(image.frame) / fps) + "</figcaption></figure>";
+          Fmt(" &middot; %.2f s", static_cast<double>(image.frame) / fps) +
+          "</figcaption></figure>";
   return html;
 }
 
@@ -108,7 +109,8 @@ std::string WhatIfPlot(const io::JumpRecord& j, int number) {
   plot.markers.push_back({j.takeoff_angle_deg, Fmt("actual %.1f", j.takeoff_angle_deg), "#333"});
   plot.points.push_back({j.takeoff_angle_deg, j.height_m, "this jump", "#333"});
   if (j.optimum_angle_deg) {
-    plot.markers.push_back({*j.optimum_angle_deg, Fmt("optimum %.1f", *j.optimum_angle_deg), "#d62728"});
+    plot.markers.push_back(
+        {*j.optimum_angle_deg, Fmt("optimum %.1f", *j.optimum_angle_deg), "#d62728"});
     // The optimum on both same-speed curves (linear interpolation between rows).
     for (const SvgSeries* s : {&plot.series[0], &plot.series[1]}) {
       for (size_t i = 1; i < s->x.size(); ++i) {
@@ -245,8 +247,10 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   html += "<link rel=\"icon\" href=\"data:,\">\n";
-  html += "<title>" + HtmlEscape(title) + "</title>\n<style>" + PageStyle() + "</style>\n</head>\n<body>\n";
-  html += "<header><h1>" + HtmlEscape(page.athlete_name) + "</h1><div class=\"session\">Session of " +
+  html += "<title>" + HtmlEscape(title) + "</title>\n<style>" + PageStyle() +
+          "</style>\n</head>\n<body>\n";
+  html += "<header><h1>" + HtmlEscape(page.athlete_name) +
+          "</h1><div class=\"session\">Session of " +
           HtmlEscape(UtcTimeText(page.analysed_at_unix_s)) + " &middot; clip <code>" +
           HtmlEscape(page.clip) + "</code> &middot; " + std::to_string(analysis.jumps.size()) +
           (analysis.jumps.size() == 1 ? " jump" : " jumps") + "</div></header>\n<main>\n";
@@ -264,7 +268,8 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
   fact("clip", page.clip);
   fact("video", std::to_string(analysis.video.width) + "x" + std::to_string(analysis.video.height) +
                     Fmt(", %.2f fps", fps));
-  fact("duration", Fmt("%.2f s", static_cast<double>(n) / fps) + " (" + std::to_string(n) + " frames)");
+  fact("duration",
+       Fmt("%.2f s", static_cast<double>(n) / fps) + " (" + std::to_string(n) + " frames)");
   fact("tracked", std::to_string(num_tracked) + " of " + std::to_string(n) + " frames");
   fact("mean confidence", num_tracked ? Fmt("%.0f %%", 100.0 * confidence_sum / num_tracked) : "-");
   if (analysis.camera.pose) {
@@ -276,15 +281,15 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
   // Tracking warnings.
   std::vector<std::string> warnings;
   for (const UnsureStretch& s : unsure) {
-    const std::string frames = s.first_frame == s.last_frame
-                                   ? "frame " + std::to_string(s.first_frame)
-                                   : "frames " + std::to_string(s.first_frame) + "-" +
-                                         std::to_string(s.last_frame);
-    warnings.push_back(frames + Fmt(" (%.2f", static_cast<double>(s.first_frame) / fps) +
-                       Fmt("-%.2f s): ", static_cast<double>(s.last_frame + 1) / fps) +
-                       (s.lost ? "the athlete was lost; nothing is shown or measured there"
-                               : Fmt("tracked with confidence below %.0f %%",
-                                     options.min_confidence * 100.0)));
+    const std::string frames =
+        s.first_frame == s.last_frame
+            ? "frame " + std::to_string(s.first_frame)
+            : "frames " + std::to_string(s.first_frame) + "-" + std::to_string(s.last_frame);
+    warnings.push_back(
+        frames + Fmt(" (%.2f", static_cast<double>(s.first_frame) / fps) +
+        Fmt("-%.2f s): ", static_cast<double>(s.last_frame + 1) / fps) +
+        (s.lost ? "the athlete was lost; nothing is shown or measured there"
+                : Fmt("tracked with confidence below %.0f %%", options.min_confidence * 100.0)));
   }
   if (analysis.jumps.empty()) warnings.push_back("no jump was found in this clip");
   if (warnings.empty()) {
@@ -341,12 +346,10 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
       const char* label;  // legend
       const char* colour;
     };
-    const std::vector<Angle> names = {{"l_knee_flexion", "left knee", "#1f77b4"},
-                                      {"r_knee_flexion", "right knee", "#aec7e8"},
-                                      {"l_hip_flexion", "left hip", "#ff7f0e"},
-                                      {"r_hip_flexion", "right hip", "#ffbb78"},
-                                      {"split_angle", "split", "#2ca02c"},
-                                      {"trunk_inclination", "trunk", "#d62728"}};
+    const std::vector<Angle> names = {
+        {"l_knee_flexion", "left knee", "#1f77b4"}, {"r_knee_flexion", "right knee", "#aec7e8"},
+        {"l_hip_flexion", "left hip", "#ff7f0e"},   {"r_hip_flexion", "right hip", "#ffbb78"},
+        {"split_angle", "split", "#2ca02c"},        {"trunk_inclination", "trunk", "#d62728"}};
     for (const auto& [name, label, colour] : names) {
       SvgSeries s{label, colour, t, std::vector<double>(n, nan), false, false};
       for (int64_t k = 0; k < n; ++k) {
@@ -383,11 +386,13 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
                               "and are less certain than they look.");
     }
     if (c.takeoff < options.min_confidence) {
-      jump_warnings.push_back(Fmt("Take-off frames were tracked with only %.0f %% confidence: ", c.takeoff * 100) +
-                              "take-off speed and angle are unsure.");
+      jump_warnings.push_back(
+          Fmt("Take-off frames were tracked with only %.0f %% confidence: ", c.takeoff * 100) +
+          "take-off speed and angle are unsure.");
     }
     if (c.flight < options.min_confidence) {
-      jump_warnings.push_back(Fmt("The flight was tracked with only %.0f %% confidence.", c.flight * 100));
+      jump_warnings.push_back(
+          Fmt("The flight was tracked with only %.0f %% confidence.", c.flight * 100));
     }
     if (j.skill == io::Skill::kUnknown) {
       jump_warnings.push_back("The skill was not recognised.");
@@ -405,18 +410,21 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
               Image(k.apex, "apex", fps) + Image(k.landing, "landing", fps) + "</div>\n";
     }
 
-    html += "<h3>Metrics</h3><table class=\"metrics\"><tr><th>field</th><th>value</th>"
-            "<th>confidence</th><th>meaning</th></tr>\n";
+    html +=
+        "<h3>Metrics</h3><table class=\"metrics\"><tr><th>field</th><th>value</th>"
+        "<th>confidence</th><th>meaning</th></tr>\n";
     const double frames_conf = std::min(c.takeoff, c.flight);
     html += MetricRow("skill", std::string(io::SkillName(j.skill)), c.skill, "recognised skill");
     html += MetricRow("skill_confidence", Fmt("%.2f", j.skill_confidence), c.skill,
                       "the recogniser's belief, 0..1");
-    html += MetricRow("start_frame", std::to_string(j.start_frame), frames_conf, "first frame of the jump");
+    html += MetricRow("start_frame", std::to_string(j.start_frame), frames_conf,
+                      "first frame of the jump");
     html += MetricRow("takeoff_frame", std::to_string(j.takeoff_frame), c.takeoff,
                       "last frame with a foot on the floor before the flight");
     html += MetricRow("landing_frame", std::to_string(j.landing_frame), c.flight,
                       "first frame with a foot on the floor after it");
-    html += MetricRow("end_frame", std::to_string(j.end_frame), frames_conf, "last frame of the jump");
+    html +=
+        MetricRow("end_frame", std::to_string(j.end_frame), frames_conf, "last frame of the jump");
     html += MetricRow("takeoff_time_s", Fmt("%.3f s", j.takeoff_time_s), c.takeoff,
                       "instant of leaving the floor");
     html += MetricRow("landing_time_s", Fmt("%.3f s", j.landing_time_s), c.flight,
@@ -471,9 +479,10 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
         z.x.push_back(t[static_cast<size_t>(k)]);
         z.y.push_back(frame && UsablePose(*frame) ? frame->com->z() : nan);
         vz.x.push_back(t[static_cast<size_t>(k)]);
-        vz.y.push_back(motion.derivatives.first_valid[static_cast<size_t>(k)]
-                           ? motion.derivatives.first(motion.layout.Com() + 2, static_cast<Eigen::Index>(k))
-                           : nan);
+        vz.y.push_back(
+            motion.derivatives.first_valid[static_cast<size_t>(k)]
+                ? motion.derivatives.first(motion.layout.Com() + 2, static_cast<Eigen::Index>(k))
+                : nan);
       }
       com.series = {z, vz};
       com.bands.push_back({j.takeoff_time_s, j.landing_time_s, "rgba(44,160,44,0.12)"});
@@ -483,8 +492,10 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
     }
     html += "</section>\n";
   }
-  html += "</main>\n<footer>takeoff " + std::string(kVersion) + " &middot; confidences: mean "
-          "tracking confidence of the frames a metric rests on (lost frames count 0); see docs/report.md"
+  html += "</main>\n<footer>takeoff " + std::string(kVersion) +
+          " &middot; confidences: mean "
+          "tracking confidence of the frames a metric rests on (lost frames count 0); see "
+          "docs/report.md"
           "</footer>\n</body>\n</html>\n";
   return html;
 }

@@ -20,8 +20,8 @@ namespace takeoff::report {
 
 // A picture of one key frame.
 struct KeyFrameImage {
-  int64_t frame = -1;              // video frame number
-  std::vector<unsigned char> jpeg; // JPEG bytes; empty when the video lacked the frame
+  int64_t frame = -1;               // video frame number
+  std::vector<unsigned char> jpeg;  // JPEG bytes; empty when the video lacked the frame
 };
 
 // The key frames of one jump.
@@ -31,9 +31,9 @@ struct JumpKeyFrames {
 
 // What the page says about the session besides the analysis.
 struct ReportPage {
-  std::string athlete_name;        // shown as given
-  int64_t analysed_at_unix_s = 0;  // session date
-  std::string clip;                // the video
+  std::string athlete_name;               // shown as given
+  int64_t analysed_at_unix_s = 0;         // session date
+  std::string clip;                       // the video
   std::vector<JumpKeyFrames> key_frames;  // one per jump, or empty: no pictures
 };
 

@@ -66,13 +66,20 @@ cv::Scalar SideColour(Side side) {
 
 cv::Scalar PhaseColour(io::Phase phase) {
   switch (phase) {
-    case io::Phase::kStand: return {180, 180, 180};
-    case io::Phase::kApproach: return {200, 160, 90};
-    case io::Phase::kCrouch: return {60, 180, 240};
-    case io::Phase::kTakeoff: return {40, 120, 255};
-    case io::Phase::kFlight: return {80, 220, 80};
-    case io::Phase::kLanding: return {230, 120, 200};
-    case io::Phase::kOther: break;
+    case io::Phase::kStand:
+      return {180, 180, 180};
+    case io::Phase::kApproach:
+      return {200, 160, 90};
+    case io::Phase::kCrouch:
+      return {60, 180, 240};
+    case io::Phase::kTakeoff:
+      return {40, 120, 255};
+    case io::Phase::kFlight:
+      return {80, 220, 80};
+    case io::Phase::kLanding:
+      return {230, 120, 200};
+    case io::Phase::kOther:
+      break;
   }
   return {150, 150, 150};
 }
@@ -112,7 +119,8 @@ void Text(cv::Mat* image, const std::string& text, cv::Point top_left, double he
     cv::putText(*image, text, origin + cv::Point(1, 1), cv::FONT_HERSHEY_SIMPLEX, scale, kBlack,
                 thickness + 1, cv::LINE_AA);
   }
-  cv::putText(*image, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness, cv::LINE_AA);
+  cv::putText(*image, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness,
+              cv::LINE_AA);
 }
 
 // Darkens a rectangle so text on it reads over any picture.
@@ -159,7 +167,10 @@ Camera CameraOf(const io::CameraFile& file) {
 
 OverlayRenderer::OverlayRenderer(const Camera& camera, int video_width, int video_height,
                                  double fps, const OverlayOptions& options)
-    : camera_(camera), options_(options), fps_(fps), video_width_(video_width),
+    : camera_(camera),
+      options_(options),
+      fps_(fps),
+      video_width_(video_width),
       video_height_(video_height) {
   options_.Check();
   CheckOption(video_width > 0 && video_height > 0, "video_height", video_height,
@@ -210,8 +221,12 @@ void OverlayRenderer::DrawBody(const io::FrameRecord& record, bool unsure, cv::M
     const auto a = ToOutput(kp[static_cast<int>(limb.a)], &za);
     const auto b = ToOutput(kp[static_cast<int>(limb.b)], &zb);
     if (!a || !b) continue;
-    capsules[count++] = {*a, *b, focal * limb.radius_m / za, focal * limb.radius_m / zb,
-                         0.5 * (za + zb), unsure ? kUnsure : SideColour(limb.side)};
+    capsules[count++] = {*a,
+                         *b,
+                         focal * limb.radius_m / za,
+                         focal * limb.radius_m / zb,
+                         0.5 * (za + zb),
+                         unsure ? kUnsure : SideColour(limb.side)};
   }
   double zh = 0.0;
   if (const auto head = ToOutput(kp[static_cast<int>(Keypoint::kHead)], &zh)) {
@@ -326,12 +341,14 @@ void OverlayRenderer::DrawAxisTile(const io::FrameRecord* record, cv::Mat* tile)
   const double radius = tile->rows * 0.32;
   const Vector2d centre(tile->cols * 0.3, tile->rows * 0.58);
   const int thick = std::max(1, static_cast<int>(std::lround(unit_px_ * 0.4)));
-  cv::circle(*tile, Fixed(centre), FixedLength(radius), {110, 110, 110}, thick, cv::LINE_AA, kShift);
+  cv::circle(*tile, Fixed(centre), FixedLength(radius), {110, 110, 110}, thick, cv::LINE_AA,
+             kShift);
   cv::line(*tile, Fixed(centre - Vector2d(0, radius)), Fixed(centre + Vector2d(0, radius)),
            {110, 110, 110}, 1, cv::LINE_AA, kShift);
   if (record == nullptr || !UsablePose(*record) || !record->principal_axis) {
-    Text(tile, "no pose", cv::Point(static_cast<int>(tile->cols * 0.58), static_cast<int>(centre.y())),
-         text, kLost, false);
+    Text(tile, "no pose",
+         cv::Point(static_cast<int>(tile->cols * 0.58), static_cast<int>(centre.y())), text, kLost,
+         false);
     return;
   }
   // The axis as the picture shows it: the projected direction at the COM.
@@ -412,7 +429,8 @@ void OverlayRenderer::DrawTraceTile(cv::Mat* tile) {
       {"tilt", 0.0, 180.0, &TracePoint::tilt_deg, kAxis, "tilt %.0f"},
   }};
   const cv::Rect plot(static_cast<int>(unit_px_), static_cast<int>(unit_px_ * 5),
-                      static_cast<int>(tile->cols * 0.62), tile->rows - static_cast<int>(unit_px_ * 6));
+                      static_cast<int>(tile->cols * 0.62),
+                      tile->rows - static_cast<int>(unit_px_ * 6));
   cv::rectangle(*tile, plot, {90, 90, 90}, 1);
   const int span = static_cast<int>(trace_.size()) - 1;
   const int thick = std::max(1, static_cast<int>(std::lround(unit_px_ * 0.35)));
@@ -432,7 +450,8 @@ void OverlayRenderer::DrawTraceTile(cv::Mat* tile) {
                cv::LINE_AA, kShift);
     }
     const bool now = trace_count_ > 0 && TraceAt(0).valid && std::isfinite(TraceAt(0).*ch.value);
-    const std::string label = now ? Format(ch.format, TraceAt(0).*ch.value) : std::string(ch.label) + " -";
+    const std::string label =
+        now ? Format(ch.format, TraceAt(0).*ch.value) : std::string(ch.label) + " -";
     Text(tile, label,
          cv::Point(plot.x + plot.width + static_cast<int>(unit_px_),
                    plot.y + static_cast<int>(c * plot.height / channels.size())),
@@ -492,7 +511,8 @@ void OverlayRenderer::Draw(int64_t frame_index, const cv::Mat& video_frame,
     point.hip_deg = 0.5 * (Angle(*record, "l_hip_flexion") + Angle(*record, "r_hip_flexion"));
     point.tilt_deg =
         record->principal_axis
-            ? std::acos(std::clamp(record->principal_axis->normalized().z(), -1.0, 1.0)) * kDegPerRad
+            ? std::acos(std::clamp(record->principal_axis->normalized().z(), -1.0, 1.0)) *
+                  kDegPerRad
             : std::nan("");
   }
   trace_[static_cast<size_t>(trace_next_)] = point;
@@ -522,10 +542,18 @@ void OverlayRenderer::Draw(int64_t frame_index, const cv::Mat& video_frame,
     cv::Mat tile = panel(cv::Rect(gap, top + gap, panel_width - 2 * gap, bottom - top - 2 * gap));
     tile.setTo(cv::Scalar(20, 20, 20));
     switch (t) {
-      case 0: DrawAxisTile(usable ? record : nullptr, &tile); break;
-      case 1: DrawBodyFrameTile(usable ? record : nullptr, &tile); break;
-      case 2: DrawTraceTile(&tile); break;
-      default: DrawSkillTile(record, jump, jump_number, &tile); break;
+      case 0:
+        DrawAxisTile(usable ? record : nullptr, &tile);
+        break;
+      case 1:
+        DrawBodyFrameTile(usable ? record : nullptr, &tile);
+        break;
+      case 2:
+        DrawTraceTile(&tile);
+        break;
+      default:
+        DrawSkillTile(record, jump, jump_number, &tile);
+        break;
     }
   }
 }

@@ -23,11 +23,10 @@
 // can draw each frame as it is tracked. Not thread-safe; buffers are
 // allocated once, at the first frame.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "takeoff/geom/camera.h"
 #include "takeoff/io/analysis_file.h"
@@ -36,12 +35,12 @@ namespace takeoff::report {
 
 // How the overlay is laid out.
 struct OverlayOptions {
-  int min_output_height = 480;    // smaller videos are scaled up by an integer factor to reach it
-  double panel_width = 0.5;       // width of the tile panel, as a fraction of the output height
-  double trace_seconds = 3.0;     // span of the COM trail and the motion-vector trace, seconds
-  double min_confidence = 0.5;    // tracked frames below this are drawn as unsure (grey)
-  double body_alpha = 0.6;        // opacity of the body capsules, 0..1
-  void Check() const;             // throws InvalidOptions naming the field
+  int min_output_height = 480;  // smaller videos are scaled up by an integer factor to reach it
+  double panel_width = 0.5;     // width of the tile panel, as a fraction of the output height
+  double trace_seconds = 3.0;   // span of the COM trail and the motion-vector trace, seconds
+  double min_confidence = 0.5;  // tracked frames below this are drawn as unsure (grey)
+  double body_alpha = 0.6;      // opacity of the body capsules, 0..1
+  void Check() const;           // throws InvalidOptions naming the field
 };
 
 // The camera of an analysis (its pose must be present).
@@ -80,12 +79,13 @@ class OverlayRenderer {
     bool valid = false;
     Eigen::Vector2d com_px = Eigen::Vector2d::Zero();  // output pixels (formats.md convention)
     double com_z_m = 0.0;
-    double knee_deg = 0.0;   // mean of the two knee flexions
-    double hip_deg = 0.0;    // mean of the two hip flexions
-    double tilt_deg = 0.0;   // principal axis from vertical
+    double knee_deg = 0.0;  // mean of the two knee flexions
+    double hip_deg = 0.0;   // mean of the two hip flexions
+    double tilt_deg = 0.0;  // principal axis from vertical
   };
 
-  std::optional<Eigen::Vector2d> ToOutput(const Eigen::Vector3d& point_in_world, double* depth) const;
+  std::optional<Eigen::Vector2d> ToOutput(const Eigen::Vector3d& point_in_world,
+                                          double* depth) const;
   void DrawBody(const io::FrameRecord& record, bool unsure, cv::Mat* view);
   void DrawAxisAndCom(const io::FrameRecord& record, cv::Mat* view);
   void DrawNumbers(const io::FrameRecord* record, const io::JumpRecord* jump, int64_t frame_index,
@@ -102,12 +102,12 @@ class OverlayRenderer {
   double fps_;
   int video_width_;
   int video_height_;
-  int scale_;             // integer upscaling of the video
-  double pixel_scale_;    // output pixels per camera pixel
+  int scale_;           // integer upscaling of the video
+  double pixel_scale_;  // output pixels per camera pixel
   int output_width_;
   int output_height_;
-  int view_width_;        // width of the (scaled) video part
-  double unit_px_;        // 1/100 of the output height: the size of everything
+  int view_width_;  // width of the (scaled) video part
+  double unit_px_;  // 1/100 of the output height: the size of everything
 
   std::vector<TracePoint> trace_;  // ring buffer
   int trace_next_ = 0;

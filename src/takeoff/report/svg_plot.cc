@@ -52,12 +52,23 @@ std::string HtmlEscape(std::string_view text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out.push_back(c);
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out.push_back(c);
     }
   }
   return out;
@@ -83,7 +94,8 @@ std::string SvgPlotText(const SvgPlot& plot) {
 
   // The legend goes beside the title when both fit, else on a row of its own.
   double legend_width = 0.0;
-  for (const SvgSeries& s : plot.series) legend_width += 7.0 * static_cast<double>(s.label.size()) + 26;
+  for (const SvgSeries& s : plot.series)
+    legend_width += 7.0 * static_cast<double>(s.label.size()) + 26;
   const double title_width = 8.5 * static_cast<double>(plot.title.size()) + 58;
   const bool legend_row = title_width + legend_width > plot.width - 14;
   const double left = 58, right = 14, top = legend_row ? 48 : 30, bottom = 44;
@@ -116,20 +128,20 @@ std::string SvgPlotText(const SvgPlot& plot) {
     svg += "<text x=\"" + Num(X(x)) + "\" y=\"" + Num(top + h + 16) +
            "\" text-anchor=\"middle\" class=\"tick\">" + Tick(x, xstep) + "</text>\n";
   }
-  svg += "<rect x=\"" + Num(left) + "\" y=\"" + Num(top) + "\" width=\"" + Num(w) +
-         "\" height=\"" + Num(h) + "\" fill=\"none\" stroke=\"#888\"/>\n";
+  svg += "<rect x=\"" + Num(left) + "\" y=\"" + Num(top) + "\" width=\"" + Num(w) + "\" height=\"" +
+         Num(h) + "\" fill=\"none\" stroke=\"#888\"/>\n";
   svg += "<text x=\"" + Num(left + w / 2) + "\" y=\"" + Num(plot.height - 6) +
          "\" text-anchor=\"middle\" class=\"axis-label\">" + HtmlEscape(plot.x_label) + "</text>\n";
   svg += "<text transform=\"translate(14 " + Num(top + h / 2) +
-         ") rotate(-90)\" text-anchor=\"middle\" class=\"axis-label\">" +
-         HtmlEscape(plot.y_label) + "</text>\n";
+         ") rotate(-90)\" text-anchor=\"middle\" class=\"axis-label\">" + HtmlEscape(plot.y_label) +
+         "</text>\n";
   for (const SvgMarker& m : plot.markers) {
     if (m.x < xr.lo || m.x > xr.hi) continue;
     svg += "<line x1=\"" + Num(X(m.x)) + "\" x2=\"" + Num(X(m.x)) + "\" y1=\"" + Num(top) +
            "\" y2=\"" + Num(top + h) + "\" stroke=\"" + m.colour +
            "\" stroke-dasharray=\"4 3\"/>\n";
-    svg += "<text x=\"" + Num(X(m.x) + 3) + "\" y=\"" + Num(top + 11) + "\" class=\"marker\" fill=\"" +
-           m.colour + "\">" + HtmlEscape(m.label) + "</text>\n";
+    svg += "<text x=\"" + Num(X(m.x) + 3) + "\" y=\"" + Num(top + 11) +
+           "\" class=\"marker\" fill=\"" + m.colour + "\">" + HtmlEscape(m.label) + "</text>\n";
   }
   // Lines, split at NaN.
   for (const SvgSeries& s : plot.series) {
@@ -147,21 +159,21 @@ std::string SvgPlotText(const SvgPlot& plot) {
       path += Num(Y(s.y[i]));
       pen_down = true;
     }
-    svg += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + s.colour +
-           "\" stroke-width=\"2\"" + (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
+    svg += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + s.colour + "\" stroke-width=\"2\"" +
+           (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
     if (s.dots) {
       for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
         if (!std::isfinite(s.y[i])) continue;
-        svg += "<circle cx=\"" + Num(X(s.x[i])) + "\" cy=\"" + Num(Y(s.y[i])) + "\" r=\"3\" fill=\"" +
-               s.colour + "\"/>\n";
+        svg += "<circle cx=\"" + Num(X(s.x[i])) + "\" cy=\"" + Num(Y(s.y[i])) +
+               "\" r=\"3\" fill=\"" + s.colour + "\"/>\n";
       }
     }
   }
   for (const SvgPoint& p : plot.points) {
     svg += "<circle cx=\"" + Num(X(p.x)) + "\" cy=\"" + Num(Y(p.y)) + "\" r=\"5\" fill=\"" +
            p.colour + "\" stroke=\"#fff\"/>\n";
-    svg += "<text x=\"" + Num(X(p.x) + 8) + "\" y=\"" + Num(Y(p.y) - 6) + "\" class=\"marker\" fill=\"" +
-           p.colour + "\">" + HtmlEscape(p.label) + "</text>\n";
+    svg += "<text x=\"" + Num(X(p.x) + 8) + "\" y=\"" + Num(Y(p.y) - 6) +
+           "\" class=\"marker\" fill=\"" + p.colour + "\">" + HtmlEscape(p.label) + "</text>\n";
   }
   // Legend: right-aligned beside the title, or from the left on its own row.
   double lx = legend_row ? left : left + w - legend_width;

@@ -13,11 +13,11 @@ namespace takeoff::report {
 
 // One line of a plot.
 struct SvgSeries {
-  std::string label;          // legend text
-  std::string colour;         // CSS colour
-  std::vector<double> x, y;   // same length; NaN y breaks the line
+  std::string label;         // legend text
+  std::string colour;        // CSS colour
+  std::vector<double> x, y;  // same length; NaN y breaks the line
   bool dashed = false;
-  bool dots = false;          // also mark every point
+  bool dots = false;  // also mark every point
 };
 
 // A vertical line at x (an event: take-off, landing).
@@ -49,7 +49,7 @@ struct SvgPlot {
   std::vector<SvgMarker> markers;
   std::vector<SvgPoint> points;
   std::vector<SvgBand> bands;
-  int width = 640;   // viewBox size; the page scales it to its column
+  int width = 640;  // viewBox size; the page scales it to its column
   int height = 260;
 };
 

@@ -68,16 +68,24 @@ std::string TrcText(const io::AnalysisFile& analysis, const std::string& file_na
   const std::string rate = Number(fps, "%.4f");
   const std::string frames = std::to_string(table.num_frames());
   std::string text = "PathFileType\t4\t(X/Y/Z)\t" + file_name + "\n";
-  text += "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame"
-          "\tOrigNumFrames\n";
+  text +=
+      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame"
+      "\tOrigNumFrames\n";
   text += rate + "\t" + rate + "\t" + frames + "\t" + std::to_string(kNumKeypoints) + "\tm\t" +
           rate + "\t1\t" + frames + "\n";
   std::string names = "Frame#\tTime";
   std::string axes = "\t";
   for (int m = 0; m < kNumKeypoints; ++m) {
-    names += "\t" + std::string(io::kKeypointNames[m]) + "\t\t";
+    // Appended piecewise: `"\t" + std::string` trips GCC 12's false -Wrestrict (bug 105329).
+    names += '\t';
+    names += io::kKeypointNames[m];
+    names += "\t\t";
     const std::string i = std::to_string(m + 1);
-    axes += "\tX" + i + "\tY" + i + "\tZ" + i;
+    for (const char axis : {'X', 'Y', 'Z'}) {
+      axes += '\t';
+      axes += axis;
+      axes += i;
+    }
   }
   text += names + "\n" + axes + "\n\n";
   for (int64_t k = 0; k < table.num_frames(); ++k) {
@@ -90,7 +98,10 @@ std::string TrcText(const io::AnalysisFile& analysis, const std::string& file_na
         continue;
       }
       const Eigen::Vector3d p = OpenSimFromWorld((*frame->keypoints_3d)[m]);
-      text += "\t" + Number(p.x()) + "\t" + Number(p.y()) + "\t" + Number(p.z());
+      for (const double v : {p.x(), p.y(), p.z()}) {
+        text += '\t';
+        text += Number(v);
+      }
     }
     text += "\n";
   }
@@ -98,8 +109,7 @@ std::string TrcText(const io::AnalysisFile& analysis, const std::string& file_na
 }
 
 void WriteTrc(const std::string& path, const io::AnalysisFile& analysis) {
-  io::WriteFileAtomically(path,
-                          TrcText(analysis, std::filesystem::path(path).filename().string()));
+  io::WriteFileAtomically(path, TrcText(analysis, std::filesystem::path(path).filename().string()));
 }
 
 TrcFile ParseTrc(const std::string& text, const std::string& label) {
@@ -116,8 +126,8 @@ TrcFile ParseTrc(const std::string& text, const std::string& label) {
   trc.file_name = first[3];
   const std::vector<std::string> keys = Cells(lines[1]);
   const std::vector<std::string> values = Cells(lines[2]);
-  const std::vector<std::string> expected = {"DataRate",     "CameraRate",         "NumFrames",
-                                             "NumMarkers",   "Units",              "OrigDataRate",
+  const std::vector<std::string> expected = {"DataRate",           "CameraRate",   "NumFrames",
+                                             "NumMarkers",         "Units",        "OrigDataRate",
                                              "OrigDataStartFrame", "OrigNumFrames"};
   if (keys.size() < expected.size() || values.size() < expected.size()) {
     Fail(label, 2, "expected the 8 header fields DataRate .. OrigNumFrames");
@@ -142,8 +152,9 @@ TrcFile ParseTrc(const std::string& text, const std::string& label) {
     if (!names[i].empty()) trc.markers.push_back(names[i]);
   }
   if (static_cast<int>(trc.markers.size()) != trc.num_markers) {
-    Fail(label, 4, "NumMarkers is " + std::to_string(trc.num_markers) + " but " +
-                       std::to_string(trc.markers.size()) + " names follow");
+    Fail(label, 4,
+         "NumMarkers is " + std::to_string(trc.num_markers) + " but " +
+             std::to_string(trc.markers.size()) + " names follow");
   }
   const std::vector<std::string> axes = Cells(lines[4]);
   for (int m = 0; m < trc.num_markers; ++m) {
@@ -160,8 +171,9 @@ TrcFile ParseTrc(const std::string& text, const std::string& label) {
     const std::vector<std::string> cells = Cells(lines[l]);
     if (cells.size() == 1 && cells[0].empty()) continue;  // blank line
     if (cells.size() < 2 + 3 * static_cast<size_t>(trc.num_markers)) {
-      Fail(label, line_number, "row has " + std::to_string(cells.size()) + " cells, expected " +
-                                   std::to_string(2 + 3 * trc.num_markers));
+      Fail(label, line_number,
+           "row has " + std::to_string(cells.size()) + " cells, expected " +
+               std::to_string(2 + 3 * trc.num_markers));
     }
     trc.frame_numbers.push_back(ParseInt(cells[0], label, line_number, "Frame#"));
     trc.times_s.push_back(ParseDouble(cells[1], label, line_number, "Time"));
