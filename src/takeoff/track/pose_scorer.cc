@@ -94,21 +94,47 @@ float SampleNearest(const cv::Mat& image, float u, float v, float outside) {
   return image.ptr<float>(y)[x];
 }
 
-// Signed distance from q to the surface of a capsule (negative inside).
-float CapsuleDistance(const ImageCapsule& c, const Eigen::Vector2f& q) {
-  const Eigen::Vector2f ab = c.b - c.a;
-  const float length2 = ab.squaredNorm();
-  float t = length2 > 1e-6f ? (q - c.a).dot(ab) / length2 : 0.0f;
-  t = std::clamp(t, 0.0f, 1.0f);
-  const Eigen::Vector2f closest = c.a + t * ab;
-  return (q - closest).norm() - (c.radius_a + t * (c.radius_b - c.radius_a));
-}
+// A projected capsule ready for many distance queries.
+struct CapsuleQuery {
+  Eigen::Vector2f a;
+  Eigen::Vector2f ab;
+  float inverse_length2 = 0;  // 1 / |ab|^2, 0 for a point
+  float radius_a = 0;
+  float radius_slope = 0;     // radius_b - radius_a
+  float max_radius = 0;
+};
+using CapsuleQueries = std::array<CapsuleQuery, kNumSegments>;
 
-float NearestCapsule(const ImageCapsules& capsules, const Eigen::Vector2f& q, float limit) {
-  float best = limit;
+// The visible capsules as queries; returns how many.
+int PrepareQueries(const ImageCapsules& capsules, CapsuleQueries* queries) {
+  int n = 0;
   for (const ImageCapsule& c : capsules) {
     if (!c.visible) continue;
-    best = std::min(best, CapsuleDistance(c, q));
+    CapsuleQuery& q = (*queries)[n++];
+    q.a = c.a;
+    q.ab = c.b - c.a;
+    const float length2 = q.ab.squaredNorm();
+    q.inverse_length2 = length2 > 1e-6f ? 1.0f / length2 : 0.0f;
+    q.radius_a = c.radius_a;
+    q.radius_slope = c.radius_b - c.radius_a;
+    q.max_radius = std::max(c.radius_a, c.radius_b);
+  }
+  return n;
+}
+
+// Signed distance from p to the nearest capsule surface (negative inside),
+// at most `limit`. A capsule whose spine is further than limit + its
+// largest radius is skipped without a square root.
+float NearestCapsule(const CapsuleQueries& queries, int count, const Eigen::Vector2f& p, float limit) {
+  float best = limit;
+  for (int i = 0; i < count; ++i) {
+    const CapsuleQuery& q = queries[i];
+    const Eigen::Vector2f ap = p - q.a;
+    const float t = std::clamp(ap.dot(q.ab) * q.inverse_length2, 0.0f, 1.0f);
+    const float d2 = (ap - t * q.ab).squaredNorm();
+    const float reach = best + q.max_radius;
+    if (reach > 0 && d2 >= reach * reach) continue;
+    best = std::min(best, std::sqrt(d2) - (q.radius_a + t * q.radius_slope));
   }
   return best;
 }
@@ -189,11 +215,15 @@ double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const 
     ForwardKinematics(skeleton_, earlier, &earlier_segments);
     ProjectSolids(camera_, solids_, earlier_segments, &smeared);
   }
+  CapsuleQueries queries;
+  CapsuleQueries smeared_queries;
+  const int num_queries = PrepareQueries(capsules, &queries);
+  const int num_smeared = smear ? PrepareQueries(smeared, &smeared_queries) : 0;
   int cover_hits = 0;
   for (int i = 0; i < target.num_cover_samples(); ++i) {
     const Eigen::Vector2f& q = target.cover_sample(i);
-    float d = NearestCapsule(capsules, q, clamp);
-    if (smear && d > 0) d = std::min(d, NearestCapsule(smeared, q, clamp));
+    float d = NearestCapsule(queries, num_queries, q, clamp);
+    if (smear && d > 0) d = std::min(d, NearestCapsule(smeared_queries, num_smeared, q, clamp));
     cover_hits += d < 2.0f;
     d = std::clamp(d - options_.cover_tolerance_px, 0.0f, clamp);
     residuals[n++] = d / options_.cover_sigma_px;

@@ -19,6 +19,8 @@ void TrackerOptions::Check() const {
               start_confidence, "must be in (0, 1]");
   CheckOption(lost_confidence >= 0 && lost_confidence < 1, "tracker.lost_confidence",
               lost_confidence, "must be in [0, 1)");
+  CheckOption(min_confidence >= 0 && min_confidence <= lost_confidence, "tracker.min_confidence",
+              min_confidence, "must be in [0, lost_confidence]");
   CheckOption(lost_after >= 1, "tracker.lost_after", lost_after, "must be >= 1");
   CheckOption(min_height_px >= 1, "tracker.min_height_px", min_height_px, "must be >= 1");
 }
@@ -88,9 +90,10 @@ void Tracker::EmitFiltered(bool all, std::vector<TrackedFrame>* finished) {
     const FilterEstimate estimate = filter.Smoothed(back);
     TrackedFrame out;
     out.frame = pending_.front().frame;
-    out.status = io::FrameStatus::kTracked;
     out.confidence = ConfidenceOf(estimate.quality);
-    out.pose = estimate.pose;
+    // A frame the model hardly explains is lost, whatever its neighbours.
+    out.status = out.confidence >= options_.min_confidence ? io::FrameStatus::kTracked : io::FrameStatus::kLost;
+    if (out.status == io::FrameStatus::kTracked) out.pose = estimate.pose;
     finished->push_back(out);
     pending_.pop_front();
   }
@@ -143,12 +146,21 @@ void Tracker::Push(int64_t frame, const vision::Evidence& evidence, std::vector<
   for (auto& filter : filters_) filter->Step(frame, target_);
   pending_.push_back({frame, filters_[0]->num_steps() - 1});
   if (mode_ == Mode::kDeciding) {
+    double confidence = 0;
+    for (const auto& filter : filters_) confidence = std::max(confidence, ConfidenceOf(filter->best_quality()));
+    low_streak_ = confidence < options_.lost_confidence ? low_streak_ + 1 : 0;
+    if (low_streak_ >= options_.lost_after) {
+      EndTrack(low_streak_, finished);
+      return;
+    }
     if (filters_[0]->num_steps() <= decision_frames_) return;
     std::stable_sort(filters_.begin(), filters_.end(), [](const auto& a, const auto& b) {
       return a->total_cost() < b->total_cost();
     });
     filters_.resize(1);
     mode_ = Mode::kTracking;
+    EmitFiltered(false, finished);
+    return;
   }
   const double confidence = ConfidenceOf(filters_[0]->best_quality());
   low_streak_ = confidence < options_.lost_confidence ? low_streak_ + 1 : 0;

@@ -12,7 +12,8 @@
 // cost wins and its smoothed trajectory is output from the first frame.
 // Tracking: one filter; a frame without a person, or `lost_after` frames in a
 // row below `lost_confidence`, ends the track (those frames are "lost", with
-// no pose) and the tracker searches again.
+// no pose) and the tracker searches again; a single frame below
+// `min_confidence` is lost on its own.
 //
 // Memory is bounded by the lag and the decision window, not the video length.
 
@@ -38,6 +39,7 @@ struct TrackerOptions {
   double start_confidence = 0.6;  // a starting pose must reach this, (0, 1]
   double lost_confidence = 0.35;  // below this a frame counts towards losing the track, [0, 1)
   int lost_after = 4;             // consecutive such frames that end it, >= 1
+  double min_confidence = 0.15;   // a frame below this is lost on its own, [0, lost_confidence]
   int min_height_px = 20;         // smaller silhouettes are no athlete, >= 1
   void Check() const;             // throws InvalidOptions naming the field
 };
