@@ -5,13 +5,8 @@
 // BM_Evidence also counts heap allocations per frame after the first frames
 // (`allocs_per_frame`, which the design wants 0): this program replaces
 // malloc and its kin with counting wrappers around glibc's own, so every
-// allocation counts, OpenCV's internal ones included. (Not in sanitizer
-// builds, which replace them themselves.)
+// allocation counts, OpenCV's internal ones included (bench/allocation_counter.h).
 #include <benchmark/benchmark.h>
-
-#include <atomic>
-#include <cerrno>
-#include <cstddef>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -19,44 +14,8 @@
 
 #include "takeoff/vision/background.h"
 #include "takeoff/vision/evidence.h"
+#include "bench/allocation_counter.h"
 
-#if !defined(__SANITIZE_ADDRESS__)
-#define TAKEOFF_COUNT_ALLOCATIONS 1
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-extern "C" {
-void* __libc_malloc(size_t size);
-void* __libc_calloc(size_t count, size_t size);
-void* __libc_realloc(void* pointer, size_t size);
-void* __libc_memalign(size_t alignment, size_t size);
-void* malloc(size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-void* calloc(size_t count, size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(count, size);
-}
-void* realloc(void* pointer, size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(pointer, size);
-}
-void* memalign(size_t alignment, size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(size_t alignment, size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** pointer, size_t alignment, size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  *pointer = __libc_memalign(alignment, size);
-  return *pointer != nullptr ? 0 : ENOMEM;
-}
-}
-#endif
 
 namespace takeoff::vision {
 namespace {
@@ -90,19 +49,17 @@ void BM_Evidence(benchmark::State& state) {
   Evidence evidence;
   for (const cv::Mat& frame : frames) extractor.Compute(frame, &evidence);  // first frames
   size_t i = 0;
-#ifdef TAKEOFF_COUNT_ALLOCATIONS
-  const long allocations_before = allocations.load();
-#endif
+  const long allocations_before = takeoff::bench::HeapAllocations();
   for (auto _ : state) {
     extractor.Compute(frames[i++ % frames.size()], &evidence);
     benchmark::DoNotOptimize(evidence.silhouette.data);
     benchmark::ClobberMemory();
   }
-#ifdef TAKEOFF_COUNT_ALLOCATIONS
-  state.counters["allocs_per_frame"] =
-      static_cast<double>(allocations.load() - allocations_before) /
-      static_cast<double>(state.iterations());
-#endif
+  if constexpr (takeoff::bench::kCountsAllocations) {
+    state.counters["allocs_per_frame"] =
+        static_cast<double>(takeoff::bench::HeapAllocations() - allocations_before) /
+        static_cast<double>(state.iterations());
+  }
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_Evidence)->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond);

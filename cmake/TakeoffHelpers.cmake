@@ -35,5 +35,6 @@ endfunction()
 function(takeoff_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # "bench/allocation_counter.h"
   target_link_libraries(${name} PRIVATE ${ARG_LINK} benchmark::benchmark takeoff_warnings)
 endfunction()

@@ -121,17 +121,7 @@ void UseGivenSilhouette(const std::string& dir, int64_t frame, vision::Evidence*
   if (mask.empty() || mask.size() != evidence->silhouette.size()) {
     throw InputError("silhouette '" + dir + name + "' is missing or not the video's size");
   }
-  cv::threshold(mask, evidence->silhouette, 127, 255, cv::THRESH_BINARY);
-  cv::Mat inverse = 255 - evidence->silhouette;
-  cv::distanceTransform(inverse, evidence->distance_outside, cv::DIST_L2, 3);
-  const cv::Rect box = cv::boundingRect(evidence->silhouette);
-  vision::FrameStatus& status = evidence->status;
-  status.athlete_box = box;
-  status.no_person = box.area() == 0;
-  status.people = status.no_person ? 0 : 1;
-  status.several_people = false;
-  status.cut_by_border = !status.no_person && (box.x <= 0 || box.y <= 0 || box.br().x >= mask.cols ||
-                                               box.br().y >= mask.rows);
+  vision::ReplaceSilhouette(mask, evidence);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 namespace takeoff::track {
 
 BodySolids MakeBodySolids(const Skeleton& skeleton,
@@ -77,6 +79,23 @@ void ProjectSolids(const Camera& camera, const BodySolids& solids,
         SilhouetteHalfWidth(solid.half_width[0], solid.half_depth[0], view_u, view_v) * focal / start.z());
     capsule.radius_b = static_cast<float>(
         SilhouetteHalfWidth(solid.half_width[1], solid.half_depth[1], view_u, view_v) * focal / end.z());
+  }
+}
+
+void DrawCapsules(const ImageCapsules& capsules, cv::Mat* mask) {
+  for (const ImageCapsule& c : capsules) {
+    if (!c.visible) continue;
+    // A tapered capsule: the quadrilateral between the two end circles, and the circles.
+    const Eigen::Vector2f ab = c.b - c.a;
+    const float length = ab.norm();
+    const Eigen::Vector2f n = length > 1e-3f ? Eigen::Vector2f(-ab.y() / length, ab.x() / length)
+                                             : Eigen::Vector2f(1, 0);
+    auto point = [](const Eigen::Vector2f& p) { return cv::Point(cvRound(p.x() - 0.5f), cvRound(p.y() - 0.5f)); };
+    const cv::Point quad[4] = {point(c.a + c.radius_a * n), point(c.b + c.radius_b * n),
+                               point(c.b - c.radius_b * n), point(c.a - c.radius_a * n)};
+    cv::fillConvexPoly(*mask, quad, 4, cv::Scalar(255));
+    cv::circle(*mask, point(c.a), cvRound(c.radius_a), cv::Scalar(255), cv::FILLED);
+    cv::circle(*mask, point(c.b), cvRound(c.radius_b), cv::Scalar(255), cv::FILLED);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <array>
 
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 #include "takeoff/body/anthropometry.h"
 #include "takeoff/body/kinematics.h"
@@ -54,5 +55,9 @@ using ImageCapsules = std::array<ImageCapsule, kNumSegments>;
 // cross-section, scaled by focal length over depth. No allocation.
 void ProjectSolids(const Camera& camera, const BodySolids& solids,
                    const SegmentPoses& world_from_segment, ImageCapsules* capsules);
+
+// Draws the union of the visible capsules into `mask` (CV_8UC1, 255 inside):
+// the model's own silhouette, for overlays, tests and benchmarks.
+void DrawCapsules(const ImageCapsules& capsules, cv::Mat* mask);
 
 }  // namespace takeoff::track

@@ -824,4 +824,33 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
   }
 }
 
+void ReplaceSilhouette(const cv::Mat& silhouette, Evidence* evidence) {
+  if (!evidence->silhouette.empty() && silhouette.size() != evidence->silhouette.size()) {
+    throw InputError("a silhouette of " + std::to_string(silhouette.cols) + "x" +
+                     std::to_string(silhouette.rows) + " for frames of " +
+                     std::to_string(evidence->silhouette.cols) + "x" + std::to_string(evidence->silhouette.rows));
+  }
+  cv::threshold(silhouette, evidence->silhouette, 127, 255, cv::THRESH_BINARY);
+  const cv::Mat inverse = 255 - evidence->silhouette;
+  cv::distanceTransform(inverse, evidence->distance_outside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::distanceTransform(evidence->silhouette, evidence->distance_inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const cv::Size size = silhouette.size();
+  for (cv::Mat* image : {&evidence->gradient_magnitude, &evidence->gradient_orientation, &evidence->hue,
+                         &evidence->saturation, &evidence->intensity}) {
+    if (image->size() != size) *image = cv::Mat::zeros(size, CV_32FC1);
+  }
+  if (evidence->foreground.size() != size) evidence->foreground = cv::Mat::zeros(size, CV_32FC1);
+  evidence->silhouette.convertTo(evidence->foreground, CV_32FC1, 1.0 / 255);
+  const cv::Rect box = cv::boundingRect(evidence->silhouette);
+  FrameStatus& status = evidence->status;
+  status.athlete_box = box;
+  status.no_person = box.area() == 0;
+  if (status.no_person) evidence->distance_outside.setTo(static_cast<float>(size.width + size.height));
+  status.people = status.no_person ? 0 : 1;
+  status.several_people = false;
+  status.cut_by_border = !status.no_person && (box.x <= 0 || box.y <= 0 || box.br().x >= size.width ||
+                                               box.br().y >= size.height);
+  status.foreground_fraction = static_cast<float>(cv::countNonZero(evidence->silhouette)) / size.area();
+}
+
 }  // namespace takeoff::vision

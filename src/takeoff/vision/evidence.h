@@ -173,4 +173,12 @@ class EvidenceExtractor {
   bool has_previous_ = false;
 };
 
+// Puts a given silhouette (CV_8UC1, > 127 = athlete, the evidence's size
+// when it has one) into `evidence` with what follows from it alone: both
+// distance transforms, the box, no_person, people, several_people and
+// cut_by_border. Leaves the gradient and colour images as they are (empty
+// ones become zero images). For diagnostics with true masks and for tests;
+// allocates.
+void ReplaceSilhouette(const cv::Mat& silhouette, Evidence* evidence);
+
 }  // namespace takeoff::vision
