@@ -37,8 +37,9 @@ double LocalFit(const PoseScorer& scorer, const FrameTarget& target, const Motio
     }
     const auto jacobian = workspace->jacobian_.topRows(m);
     const Eigen::Map<const Eigen::VectorXd> residuals(r, m);
-    const Matrix normal = jacobian.transpose() * jacobian;
-    const Vector gradient = jacobian.transpose() * residuals;
+    // Coefficient-wise products: no GEMM blocking buffers, so no allocation.
+    const Matrix normal = jacobian.transpose().lazyProduct(jacobian);
+    const Vector gradient = jacobian.transpose().lazyProduct(residuals);
     bool improved = false;
     for (int attempt = 0; attempt < 4 && !improved; ++attempt) {
       Matrix damped = normal;
