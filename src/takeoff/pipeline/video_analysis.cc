@@ -16,6 +16,7 @@
 #include "takeoff/track/camera_setup.h"
 #include "takeoff/track/frame_record.h"
 #include "takeoff/track/initialise.h"
+#include "takeoff/vision/export.h"
 
 namespace takeoff::pipeline {
 
@@ -39,21 +40,7 @@ double Seconds(Clock::time_point since) {
 vision::BackgroundModel Background(const std::string& video, const VideoAnalysisOptions& options,
                                    const io::VideoProperties& properties) {
   const cv::Size size(properties.width, properties.height);
-  if (!options.background_path.empty()) {
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(options.background_path, error)) {
-      throw InputError("cannot read background image '" + options.background_path + "': no such file");
-    }
-    const cv::Mat image = cv::imread(options.background_path, cv::IMREAD_COLOR);
-    if (image.empty()) {
-      throw InputError("cannot read background image '" + options.background_path +
-                       "': not an image OpenCV decodes");
-    }
-    if (image.size() != size) {
-      throw InputError("background image '" + options.background_path + "' is not the video's size");
-    }
-    return vision::BackgroundModel::FromImage(image);
-  }
+  if (!options.background_path.empty()) return vision::LoadBackgroundImage(options.background_path, size);
   std::unique_ptr<io::VideoSource> source = io::OpenVideo(video);
   vision::BackgroundLearner learner(options.background);
   ProgressBar bar("background", properties.frame_count, options.progress);

@@ -1,4 +1,5 @@
 #include "takeoff/report/history_page.h"
+#include "takeoff/report/text_format.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,12 +10,6 @@
 
 namespace takeoff::report {
 namespace {
-
-std::string Fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 }  // namespace
 
@@ -91,11 +86,11 @@ std::string HistoryHtml(const std::vector<HistoryJump>& jumps, const std::string
     const io::JumpRecord& j = h.jump;
     html += "<tr><td>" + HtmlEscape(h.analysed_at) + "</td><td>" + HtmlEscape(h.athlete) +
             "</td><td>" + HtmlEscape(std::string(io::SkillName(j.skill))) + "</td><td>" +
-            Fmt("%.3f m", j.height_m) + "</td><td>" + Fmt("%.3f s", j.flight_time_s) + "</td><td>" +
-            Fmt("%.1f deg", j.takeoff_angle_deg) + "</td><td>" +
-            Fmt("%.2f m/s", j.takeoff_speed_mps) + "</td><td>" + Fmt("%.3f m", j.distance_m) +
-            "</td><td>" + Fmt("%.0f", j.somersault_deg) + "</td><td>" + Fmt("%.0f", j.twist_deg) +
-            "</td><td>" + Fmt("%.0f", j.max_split_deg) + "</td><td><code>" + HtmlEscape(h.clip) +
+            FormatNumber("%.3f m", j.height_m) + "</td><td>" + FormatNumber("%.3f s", j.flight_time_s) + "</td><td>" +
+            FormatNumber("%.1f deg", j.takeoff_angle_deg) + "</td><td>" +
+            FormatNumber("%.2f m/s", j.takeoff_speed_mps) + "</td><td>" + FormatNumber("%.3f m", j.distance_m) +
+            "</td><td>" + FormatNumber("%.0f", j.somersault_deg) + "</td><td>" + FormatNumber("%.0f", j.twist_deg) +
+            "</td><td>" + FormatNumber("%.0f", j.max_split_deg) + "</td><td><code>" + HtmlEscape(h.clip) +
             "</code></td></tr>\n";
   }
   html += "</table></section>\n</main>\n</body>\n</html>\n";

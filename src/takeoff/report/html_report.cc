@@ -1,4 +1,5 @@
 #include "takeoff/report/html_report.h"
+#include "takeoff/report/text_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,21 +16,9 @@
 namespace takeoff::report {
 namespace {
 
-std::string Fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
-
-std::string Pretty(std::string_view name) {
-  std::string text(name);
-  std::replace(text.begin(), text.end(), '_', ' ');
-  return text;
-}
-
 std::string ConfidenceCell(double c) {
   const char* level = c >= 0.8 ? "good" : c >= 0.5 ? "fair" : "poor";
-  return std::string("<td class=\"conf ") + level + "\">" + Fmt("%.0f %%", c * 100.0) + "</td>";
+  return std::string("<td class=\"conf ") + level + "\">" + FormatNumber("%.0f %%", c * 100.0) + "</td>";
 }
 
 // One row of a jump card: formats.md field, value with unit, confidence.
@@ -50,7 +39,7 @@ std::string Image(const KeyFrameImage& image, const std::string& caption, double
             Base64(image.jpeg) + "\">";
   }
   html += "<figcaption>" + HtmlEscape(caption) + " &middot; frame " + std::to_string(image.frame) +
-          Fmt(" &middot; %.2f s", static_cast<double>(image.frame) / fps) +
+          FormatNumber(" &middot; %.2f s", static_cast<double>(image.frame) / fps) +
           "</figcaption></figure>";
   return html;
 }
@@ -106,11 +95,11 @@ std::string WhatIfPlot(const io::JumpRecord& j, int number) {
     plot.series.push_back(th);
     plot.series.push_back(td);
   }
-  plot.markers.push_back({j.takeoff_angle_deg, Fmt("actual %.1f", j.takeoff_angle_deg), "#333"});
+  plot.markers.push_back({j.takeoff_angle_deg, FormatNumber("actual %.1f", j.takeoff_angle_deg), "#333"});
   plot.points.push_back({j.takeoff_angle_deg, j.height_m, "this jump", "#333"});
   if (j.optimum_angle_deg) {
     plot.markers.push_back(
-        {*j.optimum_angle_deg, Fmt("optimum %.1f", *j.optimum_angle_deg), "#d62728"});
+        {*j.optimum_angle_deg, FormatNumber("optimum %.1f", *j.optimum_angle_deg), "#d62728"});
     // The optimum on both same-speed curves (linear interpolation between rows).
     for (const SvgSeries* s : {&plot.series[0], &plot.series[1]}) {
       for (size_t i = 1; i < s->x.size(); ++i) {
@@ -118,7 +107,7 @@ std::string WhatIfPlot(const io::JumpRecord& j, int number) {
         if ((*j.optimum_angle_deg - a) * (*j.optimum_angle_deg - b) <= 0.0 && b != a) {
           const double t = (*j.optimum_angle_deg - a) / (b - a);
           const double y = s->y[i - 1] + t * (s->y[i] - s->y[i - 1]);
-          plot.points.push_back({*j.optimum_angle_deg, y, Fmt("optimum %.2f m", y), "#d62728"});
+          plot.points.push_back({*j.optimum_angle_deg, y, FormatNumber("optimum %.2f m", y), "#d62728"});
           break;
         }
       }
@@ -261,20 +250,20 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
     html += "<div><b>" + HtmlEscape(name) + "</b> " + HtmlEscape(value) + "</div>";
   };
   fact("athlete", page.athlete_name);
-  fact("height", Fmt("%.2f m", analysis.athlete.height_m));
-  fact("mass", Fmt("%.1f kg", analysis.athlete.mass_kg));
+  fact("height", FormatNumber("%.2f m", analysis.athlete.height_m));
+  fact("mass", FormatNumber("%.1f kg", analysis.athlete.mass_kg));
   fact("sex", std::string(io::SexName(analysis.athlete.sex)));
   fact("date", UtcTimeText(page.analysed_at_unix_s));
   fact("clip", page.clip);
   fact("video", std::to_string(analysis.video.width) + "x" + std::to_string(analysis.video.height) +
-                    Fmt(", %.2f fps", fps));
+                    FormatNumber(", %.2f fps", fps));
   fact("duration",
-       Fmt("%.2f s", static_cast<double>(n) / fps) + " (" + std::to_string(n) + " frames)");
+       FormatNumber("%.2f s", static_cast<double>(n) / fps) + " (" + std::to_string(n) + " frames)");
   fact("tracked", std::to_string(num_tracked) + " of " + std::to_string(n) + " frames");
-  fact("mean confidence", num_tracked ? Fmt("%.0f %%", 100.0 * confidence_sum / num_tracked) : "-");
+  fact("mean confidence", num_tracked ? FormatNumber("%.0f %%", 100.0 * confidence_sum / num_tracked) : "-");
   if (analysis.camera.pose) {
-    fact("camera", Fmt("%.2f m high", analysis.camera.pose->height_m) +
-                       Fmt(", pitch %.1f deg", analysis.camera.pose->pitch_deg));
+    fact("camera", FormatNumber("%.2f m high", analysis.camera.pose->height_m) +
+                       FormatNumber(", pitch %.1f deg", analysis.camera.pose->pitch_deg));
   }
   fact("file", std::string(io::AnalysisFormatName(analysis.format)));
   html += "</div>\n";
@@ -286,10 +275,10 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
             ? "frame " + std::to_string(s.first_frame)
             : "frames " + std::to_string(s.first_frame) + "-" + std::to_string(s.last_frame);
     warnings.push_back(
-        frames + Fmt(" (%.2f", static_cast<double>(s.first_frame) / fps) +
-        Fmt("-%.2f s): ", static_cast<double>(s.last_frame + 1) / fps) +
+        frames + FormatNumber(" (%.2f", static_cast<double>(s.first_frame) / fps) +
+        FormatNumber("-%.2f s): ", static_cast<double>(s.last_frame + 1) / fps) +
         (s.lost ? "the athlete was lost; nothing is shown or measured there"
-                : Fmt("tracked with confidence below %.0f %%", options.min_confidence * 100.0)));
+                : FormatNumber("tracked with confidence below %.0f %%", options.min_confidence * 100.0)));
   }
   if (analysis.jumps.empty()) warnings.push_back("no jump was found in this clip");
   if (warnings.empty()) {
@@ -376,7 +365,7 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
     html += "<section class=\"jump-card\" id=\"jump-" + std::to_string(number) + "\" data-jump=\"" +
             std::to_string(number) + "\">\n<h2>Jump " + std::to_string(number) +
             ": <span class=\"skill\">" + HtmlEscape(Pretty(io::SkillName(j.skill))) + "</span> " +
-            Fmt("&middot; %.2f m high", j.height_m) + Fmt(" &middot; %.2f m far", j.distance_m) +
+            FormatNumber("&middot; %.2f m high", j.height_m) + FormatNumber(" &middot; %.2f m far", j.distance_m) +
             "</h2>\n";
     std::vector<std::string> jump_warnings;
     const int64_t lost = j.num_lost_flight_frames.value_or(c.num_lost_flight_frames);
@@ -387,12 +376,12 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
     }
     if (c.takeoff < options.min_confidence) {
       jump_warnings.push_back(
-          Fmt("Take-off frames were tracked with only %.0f %% confidence: ", c.takeoff * 100) +
+          FormatNumber("Take-off frames were tracked with only %.0f %% confidence: ", c.takeoff * 100) +
           "take-off speed and angle are unsure.");
     }
     if (c.flight < options.min_confidence) {
       jump_warnings.push_back(
-          Fmt("The flight was tracked with only %.0f %% confidence.", c.flight * 100));
+          FormatNumber("The flight was tracked with only %.0f %% confidence.", c.flight * 100));
     }
     if (j.skill == io::Skill::kUnknown) {
       jump_warnings.push_back("The skill was not recognised.");
@@ -415,7 +404,7 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
         "<th>confidence</th><th>meaning</th></tr>\n";
     const double frames_conf = std::min(c.takeoff, c.flight);
     html += MetricRow("skill", std::string(io::SkillName(j.skill)), c.skill, "recognised skill");
-    html += MetricRow("skill_confidence", Fmt("%.2f", j.skill_confidence), c.skill,
+    html += MetricRow("skill_confidence", FormatNumber("%.2f", j.skill_confidence), c.skill,
                       "the recogniser's belief, 0..1");
     html += MetricRow("start_frame", std::to_string(j.start_frame), frames_conf,
                       "first frame of the jump");
@@ -425,38 +414,38 @@ std::string ReportHtml(const io::AnalysisFile& analysis, const ReportPage& page,
                       "first frame with a foot on the floor after it");
     html +=
         MetricRow("end_frame", std::to_string(j.end_frame), frames_conf, "last frame of the jump");
-    html += MetricRow("takeoff_time_s", Fmt("%.3f s", j.takeoff_time_s), c.takeoff,
+    html += MetricRow("takeoff_time_s", FormatNumber("%.3f s", j.takeoff_time_s), c.takeoff,
                       "instant of leaving the floor");
-    html += MetricRow("landing_time_s", Fmt("%.3f s", j.landing_time_s), c.flight,
+    html += MetricRow("landing_time_s", FormatNumber("%.3f s", j.landing_time_s), c.flight,
                       "instant of touching the floor");
-    html += MetricRow("flight_time_s", Fmt("%.3f s", j.flight_time_s), c.flight, "time in the air");
+    html += MetricRow("flight_time_s", FormatNumber("%.3f s", j.flight_time_s), c.flight, "time in the air");
     html += MetricRow("takeoff_velocity_mps",
-                      Fmt("(%.2f, ", j.takeoff_velocity_mps.x()) +
-                          Fmt("%.2f, ", j.takeoff_velocity_mps.y()) +
-                          Fmt("%.2f) m/s", j.takeoff_velocity_mps.z()),
+                      FormatNumber("(%.2f, ", j.takeoff_velocity_mps.x()) +
+                          FormatNumber("%.2f, ", j.takeoff_velocity_mps.y()) +
+                          FormatNumber("%.2f) m/s", j.takeoff_velocity_mps.z()),
                       c.takeoff, "COM velocity at take-off, world x, y, z");
-    html += MetricRow("takeoff_speed_mps", Fmt("%.2f m/s", j.takeoff_speed_mps), c.takeoff,
+    html += MetricRow("takeoff_speed_mps", FormatNumber("%.2f m/s", j.takeoff_speed_mps), c.takeoff,
                       "COM speed at take-off");
-    html += MetricRow("takeoff_angle_deg", Fmt("%.1f deg", j.takeoff_angle_deg), c.takeoff,
+    html += MetricRow("takeoff_angle_deg", FormatNumber("%.1f deg", j.takeoff_angle_deg), c.takeoff,
                       "angle of the take-off velocity above the horizontal");
-    html += MetricRow("height_m", Fmt("%.3f m", j.height_m), c.flight,
+    html += MetricRow("height_m", FormatNumber("%.3f m", j.height_m), c.flight,
                       "rise of the COM from take-off to the apex");
-    html += MetricRow("height_from_flight_time_m", Fmt("%.3f m", j.height_from_flight_time_m),
+    html += MetricRow("height_from_flight_time_m", FormatNumber("%.3f m", j.height_from_flight_time_m),
                       c.flight, "g t^2 / 8 from the flight time");
-    html += MetricRow("com_peak_height_m", Fmt("%.3f m", j.com_peak_height_m), c.flight,
+    html += MetricRow("com_peak_height_m", FormatNumber("%.3f m", j.com_peak_height_m), c.flight,
                       "COM height above the floor at the apex");
-    html += MetricRow("distance_m", Fmt("%.3f m", j.distance_m), c.flight,
+    html += MetricRow("distance_m", FormatNumber("%.3f m", j.distance_m), c.flight,
                       "horizontal COM displacement, take-off to landing");
-    html += MetricRow("somersault_deg", Fmt("%.0f deg", j.somersault_deg), c.flight,
+    html += MetricRow("somersault_deg", FormatNumber("%.0f deg", j.somersault_deg), c.flight,
                       "rotation about the lateral axis in flight (+ backward)");
-    html += MetricRow("twist_deg", Fmt("%.0f deg", j.twist_deg), c.flight,
+    html += MetricRow("twist_deg", FormatNumber("%.0f deg", j.twist_deg), c.flight,
                       "rotation about the longitudinal axis (+ to the left)");
-    html += MetricRow("max_split_deg", Fmt("%.0f deg", j.max_split_deg), c.flight,
+    html += MetricRow("max_split_deg", FormatNumber("%.0f deg", j.max_split_deg), c.flight,
                       "largest angle between the thighs in flight");
-    html += MetricRow("base_of_support_at_takeoff_m", Fmt("%.3f m", j.base_of_support_at_takeoff_m),
+    html += MetricRow("base_of_support_at_takeoff_m", FormatNumber("%.3f m", j.base_of_support_at_takeoff_m),
                       c.takeoff, "size of the base of support at take-off");
     if (j.optimum_angle_deg) {
-      html += MetricRow("optimum_angle_deg", Fmt("%.1f deg", *j.optimum_angle_deg), c.takeoff,
+      html += MetricRow("optimum_angle_deg", FormatNumber("%.1f deg", *j.optimum_angle_deg), c.takeoff,
                         "best take-off angle for this skill's goal (what-if)");
     }
     html += MetricRow("num_lost_flight_frames", std::to_string(lost), c.flight,

@@ -1,5 +1,8 @@
 #include "takeoff/report/overlay.h"
 
+#include "takeoff/report/text_format.h"
+#include "takeoff/track/camera_setup.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -97,18 +100,6 @@ double Angle(const io::FrameRecord& record, const char* name) {
   return it == record.joint_angles_deg.end() ? std::nan("") : it->second;
 }
 
-std::string Format(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
-
-std::string Pretty(std::string_view name) {
-  std::string text(name);
-  std::replace(text.begin(), text.end(), '_', ' ');
-  return text;
-}
-
 // Text whose cap height is `height_px`, top-left corner at `top_left`.
 void Text(cv::Mat* image, const std::string& text, cv::Point top_left, double height_px,
           const cv::Scalar& colour, bool shadow = true) {
@@ -150,19 +141,7 @@ Camera CameraOf(const io::CameraFile& file) {
   if (!file.pose) {
     throw InputError("the analysis' camera has no pose (camera.pose); give --camera camera.json");
   }
-  CameraIntrinsics intrinsics;
-  intrinsics.image_width = file.image_width;
-  intrinsics.image_height = file.image_height;
-  intrinsics.fx = file.fx;
-  intrinsics.fy = file.fy;
-  intrinsics.cx = file.cx;
-  intrinsics.cy = file.cy;
-  if (file.distortion) intrinsics.distortion = *file.distortion;
-  CameraPose pose;
-  pose.height = file.pose->height_m;
-  pose.pitch = file.pose->pitch_deg / kDegPerRad;
-  pose.roll = file.pose->roll_deg / kDegPerRad;
-  return Camera(intrinsics, pose);
+  return track::CameraOf(file);
 }
 
 OverlayRenderer::OverlayRenderer(const Camera& camera, int video_width, int video_height,
@@ -297,19 +276,19 @@ void OverlayRenderer::DrawNumbers(const io::FrameRecord* record, const io::JumpR
   const io::Phase phase = record ? record->phase : io::Phase::kOther;
   lines.emplace_back(std::string("phase ") + std::string(io::PhaseName(phase)), PhaseColour(phase));
   const bool after_takeoff = jump != nullptr && frame_index >= jump->takeoff_frame;
-  lines.emplace_back(after_takeoff ? Format("height %.2f m", jump->height_m) : "height -", kWhite);
+  lines.emplace_back(after_takeoff ? FormatNumber("height %.2f m", jump->height_m) : "height -", kWhite);
   const double split = usable ? Angle(*record, "split_angle") : std::nan("");
-  lines.emplace_back(std::isfinite(split) ? Format("split %.0f deg", split) : "split -", kWhite);
-  lines.emplace_back(usable ? Format("COM %.2f m", record->com->z()) : "COM -", kCom);
+  lines.emplace_back(std::isfinite(split) ? FormatNumber("split %.0f deg", split) : "split -", kWhite);
+  lines.emplace_back(usable ? FormatNumber("COM %.2f m", record->com->z()) : "COM -", kCom);
   if (usable && record->principal_axis) {
     const double tilt = std::acos(std::clamp(record->principal_axis->normalized().z(), -1.0, 1.0));
-    lines.emplace_back(Format("axis %.0f deg", tilt * kDegPerRad), kAxis);
+    lines.emplace_back(FormatNumber("axis %.0f deg", tilt * kDegPerRad), kAxis);
   } else {
     lines.emplace_back("axis -", kAxis);
   }
   if (after_takeoff) {
-    lines.emplace_back(Format("take-off %.0f deg", jump->takeoff_angle_deg) +
-                           Format(" %.1f m/s", jump->takeoff_speed_mps),
+    lines.emplace_back(FormatNumber("take-off %.0f deg", jump->takeoff_angle_deg) +
+                           FormatNumber(" %.1f m/s", jump->takeoff_speed_mps),
                        kWhite);
   }
   const int width = static_cast<int>(std::lround(unit_px_ * 47));
@@ -320,13 +299,13 @@ void OverlayRenderer::DrawNumbers(const io::FrameRecord* record, const io::JumpR
   }
   // Frame, time and tracking state along the bottom.
   std::string status = "frame " + std::to_string(frame_index) +
-                       Format("  %.2f s", static_cast<double>(frame_index) / fps_);
+                       FormatNumber("  %.2f s", static_cast<double>(frame_index) / fps_);
   cv::Scalar colour = kWhite;
   if (!usable) {
     status += "  LOST: no pose";
     colour = kLost;
   } else if (record->confidence < options_.min_confidence) {
-    status += Format("  unsure (%.0f %%)", record->confidence * 100.0);
+    status += FormatNumber("  unsure (%.0f %%)", record->confidence * 100.0);
     colour = kUnsure;
   }
   const int bottom = view->rows - margin - static_cast<int>(text);
@@ -366,11 +345,11 @@ void OverlayRenderer::DrawAxisTile(const io::FrameRecord* record, cv::Mat* tile)
   const double alpha = std::atan2(-axis.y(), axis.z()) * kDegPerRad;
   const double beta = std::asin(std::clamp(axis.x(), -1.0, 1.0)) * kDegPerRad;
   const int x = static_cast<int>(tile->cols * 0.6);
-  Text(tile, Format("tilt %.0f", tilt), cv::Point(x, static_cast<int>(tile->rows * 0.3)), text,
+  Text(tile, FormatNumber("tilt %.0f", tilt), cv::Point(x, static_cast<int>(tile->rows * 0.3)), text,
        kAxis, false);
-  Text(tile, Format("a %.0f", alpha), cv::Point(x, static_cast<int>(tile->rows * 0.52)), text,
+  Text(tile, FormatNumber("a %.0f", alpha), cv::Point(x, static_cast<int>(tile->rows * 0.52)), text,
        kWhite, false);
-  Text(tile, Format("b %.0f", beta), cv::Point(x, static_cast<int>(tile->rows * 0.74)), text,
+  Text(tile, FormatNumber("b %.0f", beta), cv::Point(x, static_cast<int>(tile->rows * 0.74)), text,
        kWhite, false);
 }
 
@@ -451,7 +430,7 @@ void OverlayRenderer::DrawTraceTile(cv::Mat* tile) {
     }
     const bool now = trace_count_ > 0 && TraceAt(0).valid && std::isfinite(TraceAt(0).*ch.value);
     const std::string label =
-        now ? Format(ch.format, TraceAt(0).*ch.value) : std::string(ch.label) + " -";
+        now ? FormatNumber(ch.format, TraceAt(0).*ch.value) : std::string(ch.label) + " -";
     Text(tile, label,
          cv::Point(plot.x + plot.width + static_cast<int>(unit_px_),
                    plot.y + static_cast<int>(c * plot.height / channels.size())),
@@ -470,7 +449,7 @@ void OverlayRenderer::DrawSkillTile(const io::FrameRecord* record, const io::Jum
   } else {
     Text(tile, Pretty(io::SkillName(jump->skill)), cv::Point(x, static_cast<int>(tile->rows * 0.3)),
          text * 1.4, {80, 230, 255}, false);
-    Text(tile, Format("confidence %.0f %%", jump->skill_confidence * 100.0),
+    Text(tile, FormatNumber("confidence %.0f %%", jump->skill_confidence * 100.0),
          cv::Point(x, static_cast<int>(tile->rows * 0.58)), text, kWhite, false);
     Text(tile, "jump " + std::to_string(jump_number),
          cv::Point(x, static_cast<int>(tile->rows * 0.78)), text, kWhite, false);

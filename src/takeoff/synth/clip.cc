@@ -19,6 +19,7 @@
 #include "takeoff/io/analysis_file.h"
 #include "takeoff/io/atomic_file.h"
 #include "takeoff/io/camera_file.h"
+#include "takeoff/track/camera_setup.h"
 #include "takeoff/io/video_sink.h"
 #include "takeoff/io/bvh.h"
 #include "takeoff/synth/body_mesh.h"
@@ -245,15 +246,7 @@ ClipSummary WriteClip(const ClipOptions& options, const std::string& out_dir) {
   io::AnalysisFile truth;
   truth.format = io::AnalysisFormat::kTruth;
   truth.video = {"clip.mp4", options.fps, options.width, options.height, frames};
-  io::CameraFile camera_file;
-  camera_file.image_width = options.width;
-  camera_file.image_height = options.height;
-  camera_file.fx = intrinsics.fx;
-  camera_file.fy = intrinsics.fy;
-  camera_file.cx = intrinsics.cx;
-  camera_file.cy = intrinsics.cy;
-  camera_file.distortion = intrinsics.distortion;
-  camera_file.pose = io::CameraPose{camera_pose.height, RadToDeg(camera_pose.pitch), RadToDeg(camera_pose.roll)};
+  const io::CameraFile camera_file = track::CameraFileOf(intrinsics, camera_pose);
   truth.camera = camera_file;
   truth.athlete = {athlete.stature, athlete.mass, athlete.sex == Sex::kMale ? io::Sex::kMale : io::Sex::kFemale};
   for (int k = 0; k < frames; ++k) {

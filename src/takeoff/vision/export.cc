@@ -23,7 +23,10 @@ std::string SizeText(const cv::Size& size) {
   return std::to_string(size.width) + "x" + std::to_string(size.height);
 }
 
-BackgroundModel LoadBackground(const std::string& path, const cv::Size& video_size) {
+
+}  // namespace
+
+BackgroundModel LoadBackgroundImage(const std::string& path, const cv::Size& video_size) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {
     throw InputError("cannot read background image '" + path + "': no such file");
@@ -38,8 +41,6 @@ BackgroundModel LoadBackground(const std::string& path, const cv::Size& video_si
   }
   return BackgroundModel::FromImage(image);
 }
-
-}  // namespace
 
 void ExportOptions::Check() const {
   background.Check();
@@ -58,7 +59,7 @@ ExportSummary ExportEvidence(const std::string& video, const std::string& out_di
 
   BackgroundModel background;
   if (!options.background_path.empty()) {
-    background = LoadBackground(options.background_path, size);
+    background = LoadBackgroundImage(options.background_path, size);
   } else {
     BackgroundLearner learner(options.background);
     ProgressBar bar("background", properties.frame_count, options.progress);

@@ -17,6 +17,10 @@
 namespace takeoff::vision {
 
 // What ExportEvidence reads and writes.
+// The background model of an image of the empty scene at `path`, which must
+// have the video's size; InputError with one line otherwise.
+BackgroundModel LoadBackgroundImage(const std::string& path, const cv::Size& video_size);
+
 struct ExportOptions {
   std::string background_path;   // image of the empty scene; "" = learn from the video
   bool write_preview = true;     // DIR/preview.mp4
