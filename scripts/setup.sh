@@ -9,9 +9,14 @@ packages=(
   libeigen3-dev libopencv-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev
   ffmpeg assimp-testmodels chromium
+  python3-onnx python3-numpy opencv-doc
 )
 
 missing=()
+# Node.js and npm fetch the learned detector's models and its reference
+# (scripts/setup_models.sh); a Node.js already installed is kept.
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
+
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
@@ -23,3 +28,6 @@ if ((${#missing[@]})); then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
+
+# The learned keypoint detector: fetched and converted once (docs/cue.md).
+"$(dirname "$0")/setup_models.sh"
