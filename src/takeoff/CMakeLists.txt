@@ -1,6 +1,6 @@
 # The library's layers, bottom to top (docs/architecture.md). A module may
 # link only modules listed before it.
-set(TAKEOFF_LAYERS core io geom body vision track motion biomech recognize synth eval report pipeline)
+set(TAKEOFF_LAYERS core io geom body vision cue track motion biomech recognize synth eval report pipeline)
 foreach(layer IN LISTS TAKEOFF_LAYERS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
