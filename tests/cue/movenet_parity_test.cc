@@ -147,6 +147,7 @@ TEST_P(MovenetParityTest, AgreesWithTensorFlowJs) {
   ASSERT_EQ(reference.size(), cases.size());
 
   double worst_px = 0, worst_head = 0;
+  double worst_by_head[4] = {0, 0, 0, 0};
   for (size_t i = 0; i < cases.size(); ++i) {
     SCOPED_TRACE(cases[i].name);
     const Case& c = cases[i];
@@ -159,6 +160,7 @@ TEST_P(MovenetParityTest, AgreesWithTensorFlowJs) {
       const double difference = MaxHeadDifference(*blobs[h], ref.at(heads[h]));
       EXPECT_LE(difference, kHeadTolerance) << heads[h];
       worst_head = std::max(worst_head, difference);
+      worst_by_head[h] = std::max(worst_by_head[h], difference);
     }
     const double x0 = c.crop.centre_x - 0.5 * c.crop.side;
     const double y0 = c.crop.centre_y - 0.5 * c.crop.side;
@@ -174,7 +176,9 @@ TEST_P(MovenetParityTest, AgreesWithTensorFlowJs) {
     }
   }
   std::cout << ModelName(model) << ": " << cases.size() << " crops, largest keypoint difference "
-            << worst_px << " px, largest head difference " << worst_head << "\n";
+            << worst_px << " px, largest head differences: heatmaps " << worst_by_head[0]
+            << ", centre " << worst_by_head[1] << ", regression " << worst_by_head[2]
+            << ", offsets " << worst_by_head[3] << "\n";
   RecordProperty("max_keypoint_difference_px", std::to_string(worst_px));
   RecordProperty("max_head_difference", std::to_string(worst_head));
   fs::remove_all(dir);

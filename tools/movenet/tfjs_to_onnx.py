@@ -28,8 +28,8 @@ TensorFlow.js by tests/cue/movenet_parity_test.cc):
     min/max attributes (the opset-6 form), which OpenCV 4.6 reads as its
     ReLU6 layer and fuses into the convolution (about 15 % faster, and
     exact). That file is for OpenCV: a strict opset-11 reader rejects it.
-  - TF SAME padding puts the odd extra row/column at the bottom/right: the
-    Conv pads are explicit and asymmetric.
+  - TF SAME padding puts the odd extra row/column at the bottom/right: such
+    a Conv says auto_pad SAME_UPPER (the same rule), others explicit pads.
   - TF ResizeBilinear(half_pixel_centers) is ONNX Resize linear half_pixel.
 """
 
@@ -247,9 +247,15 @@ class Converter:
         conv_inputs = [self.src(x), self.add_init(onnx_kernel, out)]
         if bias is not None:
             conv_inputs.append(self.add_init(bias, out))
+        if pads[0][0] == pads[0][1] and pads[1][0] == pads[1][1]:
+            padding_attrs = {"pads": [pads[0][0], pads[1][0], pads[0][1], pads[1][1]]}
+        else:
+            # TF's SAME with the odd row/column at the end is ONNX's SAME_UPPER;
+            # OpenCV does it inside the convolution (explicit asymmetric pads
+            # cost it a separate Padding layer, 4 % of the time).
+            padding_attrs = {"auto_pad": "SAME_UPPER"}
         self.emit("Conv", conv_inputs, conv_out, kernel_shape=[kh, kw], strides=[sh, sw],
-                  pads=[pads[0][0], pads[1][0], pads[0][1], pads[1][1]], group=group,
-                  dilations=[1, 1])
+                  group=group, dilations=[1, 1], **padding_attrs)
         if activation == "Relu":
             self.emit("Relu", [conv_out], out)
         elif activation == "Relu6":
@@ -347,6 +353,17 @@ class Converter:
         if centre_weight.shape != (cells, cells, 1) or distance_offset.shape != () \
                 or coordinate_scale.shape != (1, 1, 1, 2):
             raise ConversionError("decoder constants have unexpected shapes")
+        # What the C++ decoding assumes of the graph: distances use the cell's
+        # row and column index, and the regression/offset channels are (dy, dx)
+        # pairs per keypoint (reshaped to [17, 2] and unstacked on axis 1).
+        y_grid = self.const(self.inputs(node("sub_5"))[0])
+        x_grid = self.const(self.inputs(node("sub_6"))[0])
+        rows, cols = np.meshgrid(np.arange(cells), np.arange(cells), indexing="ij")
+        if not (np.array_equal(y_grid[..., 0], rows) and np.array_equal(x_grid[..., 0], cols)):
+            raise ConversionError("the decoder's distance grids are not the cell indices")
+        if list(self.const(self.inputs(node("Reshape_6"))[1])) != [17, -1] \
+                or node("unstack_1")["attr"]["axis"]["i"] != "1":
+            raise ConversionError("the regression head is not (dy, dx) per keypoint")
         decode = {
             "format": "takeoff-movenet-decode/1",
             "input_size": s,

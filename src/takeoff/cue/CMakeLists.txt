@@ -1,6 +1,6 @@
 # The learned keypoint detector (MoveNet through OpenCV DNN, docs/cue.md).
 takeoff_add_library(cue
-  SOURCES keypoint_detector.cc
+  SOURCES crop.cc keypoint_detector.cc
   PUBLIC_LINK takeoff::core ${OpenCV_LIBS} opencv_dnn
   PRIVATE_LINK nlohmann_json::nlohmann_json)
 # Where scripts/setup_models.sh puts the models (TAKEOFF_MODEL_DIR overrides at run time).
