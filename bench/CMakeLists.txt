@@ -19,3 +19,8 @@ if(TARGET takeoff_pipeline AND TARGET takeoff_recognize)
   add_executable(recognize_accuracy recognize_accuracy.cc)
   target_link_libraries(recognize_accuracy PRIVATE takeoff::pipeline takeoff::recognize takeoff_warnings)
 endif()
+# The learned keypoint detector alone over the development set (a plain program: cue_accuracy out/devset).
+if(TARGET takeoff_cue)
+  add_executable(cue_accuracy cue_accuracy.cc)
+  target_link_libraries(cue_accuracy PRIVATE takeoff::cue takeoff::io takeoff_warnings)
+endif()
