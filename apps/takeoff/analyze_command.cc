@@ -15,6 +15,7 @@
 #include "takeoff/io/camera_file.h"
 #include "takeoff/io/names.h"
 #include "takeoff/core/progress.h"
+#include "takeoff/pipeline/keypoint_file_source.h"
 #include "takeoff/pipeline/video_analysis.h"
 #include "takeoff/report/coach_outputs.h"
 #include "takeoff/report/history.h"
@@ -28,6 +29,8 @@ struct AnalyzeFlags {
   std::string camera;
   std::string background;
   std::string silhouettes;
+  std::string keypoints_file;
+  double cue_weight = -1;     // -1: default
   double athlete_height = 0;  // 0: not given
   double athlete_mass = 0;    // 0: not given
   std::string sex = "female";
@@ -51,6 +54,12 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
   if (!flags.camera.empty()) options.camera = io::ReadCameraFile(flags.camera);
   options.background_path = flags.background;
   options.silhouettes_dir = flags.silhouettes;
+  std::unique_ptr<pipeline::KeypointFileSource> keypoint_file;
+  if (!flags.keypoints_file.empty()) {
+    keypoint_file = std::make_unique<pipeline::KeypointFileSource>(flags.keypoints_file);
+    options.keypoints = keypoint_file.get();
+  }
+  if (flags.cue_weight >= 0) options.tracker.scoring.cue_weight = static_cast<float>(flags.cue_weight);
   options.tracker.filter.num_threads = flags.threads;
   options.tracker.filter.seed = flags.seed;
   if (flags.particles != 0) options.tracker.filter.num_particles = flags.particles;
@@ -101,6 +110,11 @@ Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global) {
   app->add_option("--silhouettes", flags->silhouettes,
                   "Diagnostics: folder of silhouettes NNNN.png to use instead of computed ones "
                   "(e.g. a synthetic clip's masks/, to measure the tracker alone)");
+  app->add_option("--keypoints-file", flags->keypoints_file,
+                  "Diagnostics: a formats.md file whose 2D keypoints act as the keypoint detector "
+                  "(e.g. a synthetic clip's truth.json, to measure a perfect cue)");
+  app->add_option("--cue-weight", flags->cue_weight, "Weight of the keypoint-detector term (default 1)")
+      ->check(CLI::Range(0.0, 1000.0));
   app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 256));
   app->add_option("--particles", flags->particles, "Particles per hypothesis (default 120)")

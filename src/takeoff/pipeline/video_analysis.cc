@@ -136,6 +136,7 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
   std::unique_ptr<track::Tracker> tracker;
   std::vector<track::TrackedFrame> finished;
   std::vector<io::FrameRecord> records;
+  track::KeypointEvidence keypoints;
   double radius_scale = 1.0;
   const double fps = properties.fps;
 
@@ -171,7 +172,10 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
     }
     if (tracker) {
       finished.clear();
-      tracker->Push(stamp.index, evidence, &finished);
+      const bool detected =
+          options.keypoints != nullptr &&
+          options.keypoints->Detect(stamp.index, frame, evidence.status.athlete_box, &keypoints);
+      tracker->Push(stamp.index, evidence, &finished, detected ? &keypoints : nullptr);
       for (const track::TrackedFrame& t : finished) record(t);
     } else {
       track::TrackedFrame t;

@@ -41,6 +41,9 @@ struct VideoAnalysisOptions {
   // like `takeoff synth`'s masks) that replace the computed ones, to measure
   // the tracker apart from the foreground extraction. "" = compute them.
   std::string silhouettes_dir;
+  // A keypoint detector run on every frame before the tracker (the cue
+  // term); nullptr = none. Not owned; must outlive the call.
+  track::KeypointSource* keypoints = nullptr;
   vision::BackgroundLearnerOptions background;
   vision::EvidenceOptions evidence;
   track::TrackerOptions tracker;

@@ -21,12 +21,17 @@ void ScoringOptions::Check() const {
   CheckOption(support_sigma_m > 0, "scoring.support_sigma_m", support_sigma_m, "must be > 0");
   CheckOption(min_head_height_m >= 0, "scoring.min_head_height_m", min_head_height_m, "must be >= 0");
   CheckOption(shutter >= 0 && shutter <= 1, "scoring.shutter", shutter, "must be in [0, 1]");
+  CheckOption(cue_weight >= 0, "scoring.cue_weight", cue_weight, "must be >= 0");
+  CheckOption(cue_sigma_px > 0, "scoring.cue_sigma_px", cue_sigma_px, "must be > 0");
+  CheckOption(cue_clamp > 0, "scoring.cue_clamp", cue_clamp, "must be > 0");
+  CheckOption(cue_min_score >= 0 && cue_min_score <= 1, "scoring.cue_min_score", cue_min_score, "must be in [0, 1]");
 }
 
 void FrameTarget::Prepare(const vision::Evidence& evidence, int max_samples) {
   distance_outside_ = &evidence.distance_outside;
   gradient_magnitude_ = &evidence.gradient_magnitude;
   gradient_orientation_ = &evidence.gradient_orientation;
+  keypoints_ = nullptr;
   num_samples_ = 0;
   area_ = 0;
   const cv::Rect box = evidence.status.athlete_box;
@@ -62,11 +67,31 @@ PoseScorer::PoseScorer(const Skeleton& skeleton, const BodySolids& solids, const
                        const ScoringOptions& options)
     : skeleton_(skeleton), solids_(solids), camera_(camera), options_(options) {
   options_.Check();
+  // The detector's joints are the model's joint centres (segment origins);
+  // the nose is the front of the head's solid, halfway up.
+  auto set = [&](CueJoint joint, Segment segment) { cue_points_[static_cast<int>(joint)].segment = segment; };
+  set(CueJoint::kLeftShoulder, Segment::kLeftUpperArm);
+  set(CueJoint::kRightShoulder, Segment::kRightUpperArm);
+  set(CueJoint::kLeftElbow, Segment::kLeftForearm);
+  set(CueJoint::kRightElbow, Segment::kRightForearm);
+  set(CueJoint::kLeftWrist, Segment::kLeftHand);
+  set(CueJoint::kRightWrist, Segment::kRightHand);
+  set(CueJoint::kLeftHip, Segment::kLeftThigh);
+  set(CueJoint::kRightHip, Segment::kRightThigh);
+  set(CueJoint::kLeftKnee, Segment::kLeftShank);
+  set(CueJoint::kRightKnee, Segment::kRightShank);
+  set(CueJoint::kLeftAnkle, Segment::kLeftFoot);
+  set(CueJoint::kRightAnkle, Segment::kRightFoot);
+  const SegmentSolid& head = solids_[static_cast<int>(Segment::kHead)];
+  CueJointPoint& nose = cue_points_[static_cast<int>(CueJoint::kNose)];
+  nose.segment = Segment::kHead;
+  nose.in_segment = 0.5 * (head.start + head.end) +
+                    0.5 * (head.half_depth[0] + head.half_depth[1]) * head.depth_axis;
 }
 
 int PoseScorer::NumResiduals(const FrameTarget& target) const {
   return kNumSegments * (kInsideAlong * kInsideAcross + 2 * kEdgeAlong) +
-         target.num_cover_samples() + kNumJointDofs + kNumPoseDofs + kNumFloorResiduals;
+         target.num_cover_samples() + kNumCueJoints + kNumJointDofs + kNumPoseDofs + kNumFloorResiduals;
 }
 
 namespace {
@@ -229,6 +254,11 @@ double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const 
     residuals[n++] = d / options_.cover_sigma_px;
   }
 
+  // Cue: each joint near one of the detector's candidates for it.
+  const int cue_first = n;
+  CueResiduals(world_from_segment, target.keypoints(), residuals + n);
+  n += kNumCueJoints;
+
   // Priors: equilibria, motion, floor.
   const double eq = std::sqrt(options_.equilibrium_weight);
   for (int i = 0; i < kNumJointDofs; ++i) {
@@ -276,8 +306,42 @@ double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const 
     quality->inside_fraction = static_cast<double>(inside_hits) / (kNumSegments * kInsideAlong * kInsideAcross);
     quality->cover_fraction =
         target.num_cover_samples() > 0 ? static_cast<double>(cover_hits) / target.num_cover_samples() : 0.0;
+    quality->cue_cost = 0;
+    for (int i = cue_first; i < cue_first + kNumCueJoints; ++i) quality->cue_cost += residuals[i] * residuals[i];
   }
   return cost;
+}
+
+void PoseScorer::CueResiduals(const SegmentPoses& world_from_segment, const KeypointEvidence* keypoints,
+                              double* residuals) const {
+  std::fill(residuals, residuals + kNumCueJoints, 0.0);
+  if (keypoints == nullptr || options_.cue_weight <= 0) return;
+  const float sigma = std::max(options_.cue_sigma_px, 0.5f * keypoints->cell_px);
+  const float clamp2 = options_.cue_clamp * options_.cue_clamp;
+  for (int j = 0; j < kNumCueJoints; ++j) {
+    const int count = keypoints->count[j];
+    if (count == 0) continue;
+    const auto& candidates = keypoints->candidates[j];
+    const float best_score = candidates[0].score;
+    if (best_score < options_.cue_min_score || best_score <= 0) continue;
+    const CueJointPoint& point = cue_points_[j];
+    const auto pixel =
+        camera_.Project(world_from_segment[static_cast<int>(point.segment)] * point.in_segment);
+    // Cauchy-robust: quadratic within a few sigma, logarithmic beyond, so
+    // the pull on a joint is bounded (a wrong detection cannot drag the body)
+    // but never zero (a fast limb far from its prediction is still drawn in).
+    float cost = 4.0f * clamp2;  // behind the camera
+    if (pixel) {
+      const Eigen::Vector2f p = pixel->cast<float>();
+      for (int k = 0; k < count; ++k) {
+        // A weaker peak costs up to two sigma more than the strongest.
+        const float offset = 4.0f * (1.0f - candidates[k].score / best_score);
+        const float d2 = (p - candidates[k].pixel).squaredNorm() / (sigma * sigma);
+        cost = std::min(cost, clamp2 * std::log1p(d2 / clamp2) + offset);
+      }
+    }
+    residuals[j] = std::sqrt(options_.cue_weight * best_score * cost);
+  }
 }
 
 double PoseScorer::Cost(const Pose& pose, const FrameTarget& target, const MotionPrior& prior) const {

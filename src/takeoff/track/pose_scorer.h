@@ -14,6 +14,13 @@
 //   edge     the paper's edge error (Equation 2): on each segment's outline,
 //            1 - (normalised gradient magnitude x |cos| of the angle between
 //            the image gradient and the outline's normal);
+//   cue      when a learned keypoint detector ran on the frame
+//            (keypoint_evidence.h): each model joint's distance to the
+//            nearest of that joint's candidates, in units of the detector's
+//            precision, Cauchy-robust (heavy-tailed: a detector that is
+//            wrong cannot pull harder than at a few sigma) and weighted by the
+//            detector's score, so an unsure detector leaves the decision to
+//            the silhouette and edges;
 //   priors   the joints' Gaussian equilibria (skeleton.h), the motion prior
 //            (distance from the predicted pose in units of the process
 //            noise), feet and hands above the floor, and the lowest of them
@@ -30,6 +37,7 @@
 #include "takeoff/body/kinematics.h"
 #include "takeoff/geom/camera.h"
 #include "takeoff/track/body_outline.h"
+#include "takeoff/track/keypoint_evidence.h"
 #include "takeoff/vision/evidence.h"
 
 namespace takeoff::track {
@@ -48,6 +56,10 @@ struct ScoringOptions {
   double support_sigma_m = 0.1;   // lowest foot or hand point above the floor, metres, > 0
   double min_head_height_m = 0.3; // head centre below this height is penalised, metres, >= 0
   float shutter = 0.5f;           // exposure as a fraction of the frame time, for the smear, [0, 1]
+  float cue_weight = 1.0f;        // weight of one detected joint at full score, >= 0
+  float cue_sigma_px = 2.5f;      // detector precision, pixels (at least half a heatmap cell), > 0
+  float cue_clamp = 3.0f;         // beyond this many sigma a joint's cost grows only logarithmically, > 0
+  float cue_min_score = 0.2f;     // joints the detector scores below this are ignored, [0, 1]
   void Check() const;             // throws InvalidOptions naming the field
 };
 
@@ -60,7 +72,7 @@ inline constexpr int kMaxCoverSamples = 256;
 inline constexpr int kNumFloorResiduals = 8;  // 4 foot and 2 hand points below the floor,
                                               // the lowest above it, the head too low
 inline constexpr int kMaxResiduals = kNumSegments * (kInsideAlong * kInsideAcross + 2 * kEdgeAlong) +
-                                     kMaxCoverSamples + kNumJointDofs + kNumPoseDofs +
+                                     kMaxCoverSamples + kNumCueJoints + kNumJointDofs + kNumPoseDofs +
                                      kNumFloorResiduals;
 
 // One frame's evidence as the scorer reads it. Prepare() once per frame.
@@ -78,11 +90,16 @@ class FrameTarget {
   const Eigen::Vector2f& cover_sample(int i) const { return samples_[i]; }
   // Silhouette area, pixels.
   int silhouette_area() const { return area_; }
+  // The detector's view of this frame (must outlive the target's use), or
+  // nullptr for none. Prepare() clears it.
+  void SetKeypoints(const KeypointEvidence* keypoints) { keypoints_ = keypoints; }
+  const KeypointEvidence* keypoints() const { return keypoints_; }
 
  private:
   const cv::Mat* distance_outside_ = nullptr;
   const cv::Mat* gradient_magnitude_ = nullptr;
   const cv::Mat* gradient_orientation_ = nullptr;
+  const KeypointEvidence* keypoints_ = nullptr;
   std::array<Eigen::Vector2f, kMaxCoverSamples> samples_;
   int num_samples_ = 0;
   int area_ = 0;
@@ -101,6 +118,7 @@ struct FitQuality {
   double cost = 0;             // sum of squared residuals
   double inside_fraction = 0;  // model samples within 2 px of the silhouette
   double cover_fraction = 0;   // silhouette samples within 2 px of the model
+  double cue_cost = 0;         // the cue term's share of the cost
 };
 
 // Scores poses against frames for one athlete seen by one camera. Immutable;
@@ -124,6 +142,15 @@ class PoseScorer {
   const ScoringOptions& options() const { return options_; }
 
  private:
+  // Where each cue joint sits on the body model.
+  struct CueJointPoint {
+    Segment segment = Segment::kLowerTrunk;
+    Eigen::Vector3d in_segment = Eigen::Vector3d::Zero();
+  };
+  void CueResiduals(const SegmentPoses& world_from_segment, const KeypointEvidence* keypoints,
+                    double* residuals) const;
+
+  std::array<CueJointPoint, kNumCueJoints> cue_points_;
   Skeleton skeleton_;
   BodySolids solids_;
   Camera camera_;

@@ -50,9 +50,10 @@ double AngleBetween(double a, double b) {
 
 }  // namespace
 
-bool Tracker::TryStart(int64_t frame, const vision::Evidence& evidence) {
+bool Tracker::TryStart(int64_t frame, const vision::Evidence& evidence, const KeypointEvidence* keypoints) {
   if (evidence.status.cut_by_border) return false;
   target_.Prepare(evidence, options_.scoring.cover_samples);
+  target_.SetKeypoints(keypoints);
   const std::vector<StartingPose> starts = StartingPoses(
       scorer_, target_, evidence.status.athlete_box, options_.num_headings, options_.start_fit);
   if (starts.empty()) return false;
@@ -124,10 +125,11 @@ void Tracker::EndTrack(int lost_tail, std::vector<TrackedFrame>* finished) {
   low_streak_ = 0;
 }
 
-void Tracker::Push(int64_t frame, const vision::Evidence& evidence, std::vector<TrackedFrame>* finished) {
+void Tracker::Push(int64_t frame, const vision::Evidence& evidence, std::vector<TrackedFrame>* finished,
+                   const KeypointEvidence* keypoints) {
   if (mode_ == Mode::kSearching) {
     const bool person = HasAthlete(evidence, options_.min_height_px);
-    if (person && TryStart(frame, evidence)) return;
+    if (person && TryStart(frame, evidence, keypoints)) return;
     TrackedFrame out;
     out.frame = frame;
     out.status = person ? io::FrameStatus::kInitialising : io::FrameStatus::kLost;
@@ -143,6 +145,7 @@ void Tracker::Push(int64_t frame, const vision::Evidence& evidence, std::vector<
     return;
   }
   target_.Prepare(evidence, options_.scoring.cover_samples);
+  target_.SetKeypoints(keypoints);
   for (auto& filter : filters_) filter->Step(frame, target_);
   pending_.push_back({frame, filters_[0]->num_steps() - 1});
   if (mode_ == Mode::kDeciding) {

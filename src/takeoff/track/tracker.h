@@ -62,8 +62,10 @@ class Tracker {
   Tracker(const PoseScorer& scorer, double fps, const TrackerOptions& options);
 
   // Tracks one frame (frames strictly increasing) and appends the frames
-  // that became final to `finished`, in frame order.
-  void Push(int64_t frame, const vision::Evidence& evidence, std::vector<TrackedFrame>* finished);
+  // that became final to `finished`, in frame order. `keypoints`, when
+  // given, is a detector's view of the same frame (the cue term).
+  void Push(int64_t frame, const vision::Evidence& evidence, std::vector<TrackedFrame>* finished,
+            const KeypointEvidence* keypoints = nullptr);
   // Appends every frame still pending.
   void Finish(std::vector<TrackedFrame>* finished);
 
@@ -74,7 +76,7 @@ class Tracker {
     int64_t step = 0;  // the filter step that filtered it
   };
 
-  bool TryStart(int64_t frame, const vision::Evidence& evidence);
+  bool TryStart(int64_t frame, const vision::Evidence& evidence, const KeypointEvidence* keypoints);
   void EmitFiltered(bool all, std::vector<TrackedFrame>* finished);
   void EndTrack(int lost_tail, std::vector<TrackedFrame>* finished);
 
