@@ -106,6 +106,38 @@ void BM_Decode(benchmark::State& state) {
 }
 BENCHMARK(BM_Decode)->ArgName("thunder")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// The crop alone (warp to S x S, BGR to RGB). Arg: model.
+void BM_MakeInput(benchmark::State& state) {
+  const auto model = state.range(0) == 1 ? MovenetModel::kThunder : MovenetModel::kLightning;
+  cv::setNumThreads(1);
+  const cv::Mat photo = cv::imread(kPhoto, cv::IMREAD_COLOR);
+  KeypointDetector* detector = nullptr;
+  try {
+    detector = Detector(model);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  if (photo.empty()) {
+    state.SkipWithError("basketball1.png missing: install opencv-doc");
+    return;
+  }
+  cv::Mat rgb;
+  detector->MakeInput(photo, {100, 280, 440}, &rgb);
+  const long allocations_before = takeoff::bench::HeapAllocations();
+  for (auto _ : state) {
+    detector->MakeInput(photo, {100, 280, 440}, &rgb);
+    benchmark::DoNotOptimize(rgb.data);
+  }
+  if constexpr (takeoff::bench::kCountsAllocations) {
+    state.counters["allocs_per_frame"] =
+        static_cast<double>(takeoff::bench::HeapAllocations() - allocations_before) /
+        static_cast<double>(state.iterations());
+  }
+  state.SetLabel(std::string(takeoff::cue::ModelName(model)));
+}
+BENCHMARK(BM_MakeInput)->ArgName("thunder")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "takeoff/core/error.h"
@@ -107,6 +108,34 @@ TEST(KeypointDetector, RejectsBadFramesAndCrops) {
   EXPECT_THROW(detector.Detect(frame, {80, 60, 0}), InputError);
   EXPECT_THROW(detector.Detect(frame, {NAN, 60, 100}), InputError);
   EXPECT_THROW(detector.DetectInput(cv::Mat(100, 100, CV_8UC3), {80, 60, 100}), InputError);
+}
+
+TEST(KeypointDetector, CropsResampleTheFrameAndPadWithBlack) {
+  KeypointDetector detector(ModelOptions(MovenetModel::kLightning));
+  cv::Mat frame(192, 192, CV_8UC3);
+  cv::randu(frame, 0, 256);
+  cv::Mat rgb;
+  // The frame itself, S x S: the same pixels, channels reversed.
+  detector.MakeInput(frame, {96, 96, 192}, &rgb);
+  ASSERT_EQ(rgb.size(), cv::Size(192, 192));
+  ASSERT_EQ(rgb.type(), CV_8UC3);
+  cv::Mat bgr_again;
+  cv::cvtColor(rgb, bgr_again, cv::COLOR_RGB2BGR);
+  EXPECT_EQ(cv::norm(bgr_again, frame, cv::NORM_INF), 0.0);
+  // Shifted by half the side: the left half black, the right half the frame's left half.
+  detector.MakeInput(frame, {0, 96, 192}, &rgb);
+  EXPECT_EQ(rgb.at<cv::Vec3b>(50, 20), cv::Vec3b(0, 0, 0));
+  const cv::Vec3b p = frame.at<cv::Vec3b>(50, 30);
+  EXPECT_EQ(rgb.at<cv::Vec3b>(50, 96 + 30), cv::Vec3b(p[2], p[1], p[0]));
+  // Twice as large: each crop pixel is the mean of a 2 x 2 block (bilinear at its centre).
+  cv::Mat big(384, 384, CV_8UC3, cv::Scalar(10, 20, 30));
+  big(cv::Rect(200, 100, 2, 2)).setTo(cv::Scalar(110, 120, 130));
+  detector.MakeInput(big, {192, 192, 384}, &rgb);
+  EXPECT_EQ(rgb.at<cv::Vec3b>(50, 100), cv::Vec3b(130, 120, 110));
+  EXPECT_EQ(rgb.at<cv::Vec3b>(50, 101), cv::Vec3b(30, 20, 10));
+  // Entirely outside the frame: black.
+  detector.MakeInput(frame, {-500, -500, 100}, &rgb);
+  EXPECT_EQ(cv::countNonZero(rgb.reshape(1)), 0);
 }
 
 TEST(KeypointDetector, CellsAndImagePointsConvertBothWays) {

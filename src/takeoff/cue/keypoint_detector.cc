@@ -1,5 +1,6 @@
 #include "takeoff/cue/keypoint_detector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -8,13 +9,15 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/dnn.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "takeoff/core/check.h"
 #include "takeoff/core/error.h"
 
 namespace takeoff::cue {
 namespace {
+
+// Largest input side the crop code supports (MoveNet's are 192 and 256).
+constexpr int kMaxInputSize = 1024;
 
 constexpr std::array<std::string_view, 4> kHeadNames = {"heatmaps", "centre", "regression",
                                                         "offsets"};
@@ -114,7 +117,7 @@ KeypointDetector::KeypointDetector(const Options& options) : options_(options) {
     const auto scale = decode.at("coordinate_scale").get<std::vector<float>>();
     centre_weight_ = decode.at("centre_weight").get<std::vector<float>>();
     if (decode.at("keypoints").get<int>() != kNumCocoKeypoints || scale.size() != 2 ||
-        input_size_ <= 0 || heatmap_size_ * 4 != input_size_ ||
+        input_size_ <= 0 || input_size_ > kMaxInputSize || heatmap_size_ * 4 != input_size_ ||
         centre_weight_.size() != static_cast<size_t>(heatmap_size_) * heatmap_size_) {
       throw InputError("keypoint detector: " + decode_path.string() + ": inconsistent sizes");
     }
@@ -155,16 +158,49 @@ void KeypointDetector::MakeInput(const cv::Mat& bgr, const SquareCrop& crop, cv:
     throw InputError("keypoint detector: the crop needs a finite centre and a side > 0");
   }
   // Destination pixel j (centre j + 0.5 of the crop's S) samples the image at
-  // u = x0 + (j + 0.5) * side / S, i.e. at OpenCV index u - 0.5.
-  const double step = crop.side / input_size_;
+  // u = x0 + (j + 0.5) * side / S, i.e. at array index u - 0.5, bilinearly;
+  // pixels outside the image are black. Written here rather than with
+  // cv::warpAffine, which allocates about 50 times per call.
+  const int s = input_size_;
+  const double step = crop.side / s;
   const double x0 = crop.centre_x - 0.5 * crop.side;
   const double y0 = crop.centre_y - 0.5 * crop.side;
-  const cv::Matx23d dst_to_src(step, 0, x0 + 0.5 * step - 0.5,  //
-                               0, step, y0 + 0.5 * step - 0.5);
-  rgb->create(input_size_, input_size_, CV_8UC3);
-  cv::warpAffine(bgr, *rgb, dst_to_src, rgb->size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_CONSTANT, cv::Scalar::all(0));
-  cv::cvtColor(*rgb, *rgb, cv::COLOR_BGR2RGB);
+  std::array<int, kMaxInputSize> col_index;
+  std::array<float, kMaxInputSize> col_weight;
+  for (int j = 0; j < s; ++j) {
+    const double u = x0 + (j + 0.5) * step - 0.5;
+    const double floor_u = std::floor(u);
+    col_index[j] = static_cast<int>(std::clamp(floor_u, -2.0, static_cast<double>(bgr.cols)));
+    col_weight[j] = static_cast<float>(u - floor_u);
+  }
+  rgb->create(s, s, CV_8UC3);
+  const int width = bgr.cols;
+  const int height = bgr.rows;
+  for (int i = 0; i < s; ++i) {
+    const double v = y0 + (i + 0.5) * step - 0.5;
+    const double floor_v = std::floor(v);
+    const int row = static_cast<int>(std::clamp(floor_v, -2.0, static_cast<double>(height)));
+    const float wy = static_cast<float>(v - floor_v);
+    const uint8_t* top = row >= 0 && row < height ? bgr.ptr<uint8_t>(row) : nullptr;
+    const uint8_t* bottom = row + 1 >= 0 && row + 1 < height ? bgr.ptr<uint8_t>(row + 1) : nullptr;
+    uint8_t* out = rgb->ptr<uint8_t>(i);
+    for (int j = 0; j < s; ++j) {
+      const int col = col_index[j];
+      const float wx = col_weight[j];
+      const bool left_in = col >= 0 && col < width;
+      const bool right_in = col + 1 >= 0 && col + 1 < width;
+      for (int c = 0; c < 3; ++c) {
+        const float tl = top && left_in ? top[3 * col + c] : 0.0f;
+        const float tr = top && right_in ? top[3 * col + 3 + c] : 0.0f;
+        const float bl = bottom && left_in ? bottom[3 * col + c] : 0.0f;
+        const float br = bottom && right_in ? bottom[3 * col + 3 + c] : 0.0f;
+        const float upper = tl + wx * (tr - tl);
+        const float lower = bl + wx * (br - bl);
+        const float value = upper + wy * (lower - upper);
+        out[3 * j + 2 - c] = static_cast<uint8_t>(std::min(value + 0.5f, 255.0f));  // BGR -> RGB
+      }
+    }
+  }
 }
 
 const Detection& KeypointDetector::Detect(const cv::Mat& bgr, const SquareCrop& crop) {
