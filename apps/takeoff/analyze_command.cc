@@ -15,6 +15,7 @@
 #include "takeoff/io/camera_file.h"
 #include "takeoff/io/names.h"
 #include "takeoff/core/progress.h"
+#include "takeoff/pipeline/detector_cue.h"
 #include "takeoff/pipeline/keypoint_file_source.h"
 #include "takeoff/pipeline/video_analysis.h"
 #include "takeoff/report/coach_outputs.h"
@@ -30,6 +31,7 @@ struct AnalyzeFlags {
   std::string background;
   std::string silhouettes;
   std::string keypoints_file;
+  std::string cue = "none";
   double cue_weight = -1;     // -1: default
   double athlete_height = 0;  // 0: not given
   double athlete_mass = 0;    // 0: not given
@@ -58,6 +60,14 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
   if (!flags.keypoints_file.empty()) {
     keypoint_file = std::make_unique<pipeline::KeypointFileSource>(flags.keypoints_file);
     options.keypoints = keypoint_file.get();
+  }
+  std::unique_ptr<pipeline::DetectorCue> detector;
+  if (flags.cue != "none") {
+    if (keypoint_file) throw UsageError("--cue and --keypoints-file exclude each other");
+    pipeline::DetectorCueOptions cue;
+    cue.detector.model = flags.cue == "movenet-thunder" ? cue::MovenetModel::kThunder : cue::MovenetModel::kLightning;
+    detector = std::make_unique<pipeline::DetectorCue>(cue);
+    options.keypoints = detector.get();
   }
   if (flags.cue_weight >= 0) options.tracker.scoring.cue_weight = static_cast<float>(flags.cue_weight);
   options.tracker.filter.num_threads = flags.threads;
@@ -113,6 +123,9 @@ Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global) {
   app->add_option("--keypoints-file", flags->keypoints_file,
                   "Diagnostics: a formats.md file whose 2D keypoints act as the keypoint detector "
                   "(e.g. a synthetic clip's truth.json, to measure a perfect cue)");
+  app->add_option("--cue", flags->cue,
+                  "Learned keypoint detector inside the tracker: none, movenet-lightning or movenet-thunder")
+      ->check(CLI::IsMember({"none", "movenet-lightning", "movenet-thunder"}));
   app->add_option("--cue-weight", flags->cue_weight, "Weight of the keypoint-detector term (default 1)")
       ->check(CLI::Range(0.0, 1000.0));
   app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
