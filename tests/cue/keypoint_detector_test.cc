@@ -192,6 +192,24 @@ TEST(KeypointDetector, DecodesAsMoveNet) {
   EXPECT_FLOAT_EQ(detection.mean_score, 0.5f);
 }
 
+TEST(KeypointDetector, HeatmapAtInterpolatesBetweenCells) {
+  KeypointDetector detector(ModelOptions(MovenetModel::kLightning));
+  Detection d;
+  d.crop = {100, 100, 192};
+  d.heads.heatmaps = Blob(kNumCocoKeypoints, detector.heatmap_size());
+  At(d.heads.heatmaps, 3, 10, 20) = 0.8f;
+  At(d.heads.heatmaps, 3, 10, 21) = 0.4f;
+  const auto at = [&](double row, double col) {
+    return detector.HeatmapAt(d, CocoKeypoint::kLeftEar, detector.CellToImage(d.crop, row, col));
+  };
+  EXPECT_NEAR(at(10, 20), 0.8f, 1e-5);
+  EXPECT_NEAR(at(10, 20.5), 0.6f, 1e-5);
+  EXPECT_NEAR(at(10.5, 20), 0.4f, 1e-5);
+  EXPECT_NEAR(at(30, 30), 0.0f, 1e-9);
+  EXPECT_EQ(detector.HeatmapAt(d, CocoKeypoint::kLeftEar, {-500, 100}), 0.0f);
+  EXPECT_EQ(detector.HeatmapAt(d, CocoKeypoint::kNose, detector.CellToImage(d.crop, 10, 20)), 0.0f);
+}
+
 TEST(KeypointDetector, FindsThePersonInAPhotograph) {
   const cv::Mat photo = cv::imread(kBasketball, cv::IMREAD_COLOR);
   ASSERT_FALSE(photo.empty()) << kBasketball << " missing: install opencv-doc (scripts/setup.sh)";

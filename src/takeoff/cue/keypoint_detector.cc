@@ -318,4 +318,22 @@ cv::Point2d KeypointDetector::ImageToCell(const SquareCrop& crop,
           (image_point.y - crop.centre_y + 0.5 * crop.side) / (crop.side * scale_y_)};
 }
 
+float KeypointDetector::HeatmapAt(const Detection& detection, CocoKeypoint coco,
+                                  const cv::Point2d& image_point) const {
+  const cv::Point2d cell = ImageToCell(detection.crop, image_point);
+  const int cells = heatmap_size_;
+  if (!(cell.x > -1 && cell.y > -1 && cell.x < cells && cell.y < cells)) return 0.0f;
+  const int col = static_cast<int>(std::floor(cell.x));
+  const int row = static_cast<int>(std::floor(cell.y));
+  const double fx = cell.x - col, fy = cell.y - row;
+  const int k = static_cast<int>(coco);
+  const auto at = [&](int r, int c) -> double {
+    return r >= 0 && c >= 0 && r < cells && c < cells ? Heads::At(detection.heads.heatmaps, k, r, c)
+                                                      : 0.0;
+  };
+  const double upper = at(row, col) + fx * (at(row, col + 1) - at(row, col));
+  const double lower = at(row + 1, col) + fx * (at(row + 1, col + 1) - at(row + 1, col));
+  return static_cast<float>(upper + fy * (lower - upper));
+}
+
 }  // namespace takeoff::cue

@@ -173,6 +173,12 @@ class KeypointDetector {
   // Fractional cell (x = col, y = row) of the image point `image_point` in `crop`'s heads.
   cv::Point2d ImageToCell(const SquareCrop& crop, const cv::Point2d& image_point) const;
 
+  // Keypoint `coco`'s heatmap of `detection` at `image_point`, bilinear
+  // between cells (cell (r, c) sits at CellToImage(crop, r, c)); 0 outside
+  // the grid. For scoring a hypothesis against every candidate of a joint.
+  float HeatmapAt(const Detection& detection, CocoKeypoint coco,
+                  const cv::Point2d& image_point) const;
+
  private:
   Options options_;
   int input_size_ = 0;
