@@ -15,9 +15,12 @@
 // "lost"). "found" is the share of frames whose torso is seen (a hip and a
 // shoulder scoring above 0.2, the authors' test), the detector's own notion of
 // tracking; salto clips (name containing "salto" or "flic_flac") are also
-// summed apart.
+// summed apart. Then each keypoint's mean error and mean offset (a
+// systematic offset is a difference of definition between COCO's points and
+// our joint centres, which a fusion can learn).
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -42,11 +45,18 @@ using takeoff::cue::SquareCrop;
 
 struct Sums {
   double own_error = 0, truth_error = 0;
+  // Per COCO keypoint, own crop: summed error and signed offsets (detected - true), px.
+  std::array<double, takeoff::cue::kNumCocoKeypoints> joint_error{}, joint_dx{}, joint_dy{};
   long frames = 0, own_found = 0;
   double seconds = 0;
   long runs = 0;
   void Add(const Sums& s) {
     own_error += s.own_error;
+    for (int k = 0; k < takeoff::cue::kNumCocoKeypoints; ++k) {
+      joint_error[k] += s.joint_error[k];
+      joint_dx[k] += s.joint_dx[k];
+      joint_dy[k] += s.joint_dy[k];
+    }
     truth_error += s.truth_error;
     frames += s.frames;
     own_found += s.own_found;
@@ -55,14 +65,22 @@ struct Sums {
   }
 };
 
-double FrameError(const Detection& d, const takeoff::io::Keypoints2d& truth) {
+// Mean error over the corresponding keypoints; adds each one's error and offset to `sums`.
+double FrameError(const Detection& d, const takeoff::io::Keypoints2d& truth, Sums* sums) {
   double sum = 0;
   int n = 0;
   for (int c = 0; c < takeoff::cue::kNumCocoKeypoints; ++c) {
     const auto ours = takeoff::cue::ToKeypoint(static_cast<CocoKeypoint>(c));
     if (!ours) continue;
     const Eigen::Vector2d& t = truth[static_cast<int>(*ours)];
-    sum += std::hypot(d.keypoints[c].x - t.x(), d.keypoints[c].y - t.y());
+    const double dx = d.keypoints[c].x - t.x(), dy = d.keypoints[c].y - t.y();
+    const double e = std::hypot(dx, dy);
+    if (sums) {
+      sums->joint_error[c] += e;
+      sums->joint_dx[c] += dx;
+      sums->joint_dy[c] += dy;
+    }
+    sum += e;
     ++n;
   }
   return sum / n;
@@ -105,14 +123,14 @@ Sums RunClip(const fs::path& dir, KeypointDetector* detector) {
     const auto& keypoints = truth.frames[index].keypoints_2d;
     const bool found = TorsoSeen(own);
     if (keypoints) {
-      sums.own_error += FrameError(own, *keypoints);
+      sums.own_error += FrameError(own, *keypoints, &sums);
       sums.own_found += found ? 1 : 0;
       ++sums.frames;
     }
     crop = takeoff::cue::FollowingCrop(own, frame.size());
     if (keypoints) {
       const Detection& guided = detector->Detect(frame, TruthCrop(*keypoints));
-      sums.truth_error += FrameError(guided, *keypoints);
+      sums.truth_error += FrameError(guided, *keypoints, nullptr);
     }
   }
   return sums;
@@ -177,6 +195,14 @@ int Run(int argc, char** argv) {
   }
   Print("all clips (frame-weighted)", all);
   Print("salto clips", saltos);
+  std::printf("per keypoint, own crop, all clips: mean error, mean offset detected - true (px)\n");
+  for (int c = 0; c < takeoff::cue::kNumCocoKeypoints; ++c) {
+    if (!takeoff::cue::ToKeypoint(static_cast<CocoKeypoint>(c)) || all.frames == 0) continue;
+    std::printf("  %-16s %7.2f   dx %+6.2f dy %+6.2f\n",
+                std::string(takeoff::cue::kCocoKeypointNames[c]).c_str(),
+                all.joint_error[c] / all.frames, all.joint_dx[c] / all.frames,
+                all.joint_dy[c] / all.frames);
+  }
   std::printf("detector time per frame (crop + network + decode, 1 thread): %.2f ms\n",
               all.runs ? 1000.0 * all.seconds / all.runs : 0.0);
   return 0;
