@@ -6,14 +6,17 @@
 // and the worst clip.
 //
 // Usage: silhouette_accuracy DEVSET_DIR [--dump DIR] [--oracle-background] [--only TEXT]
+//                            [--set NAME=VALUE]...
 //   --dump DIR            writes each clip's learned background and every 10th
 //                         frame beside its error map (white: hit, red: missed,
-//                         blue: extra)
+//                         blue: extra), and the athlete zoomed 4 times (frame,
+//                         background, error map)
 //   --oracle-background   a diagnostic: the background is the per-pixel median
 //                         of the frames where the true mask (grown by 2 px)
 //                         leaves the pixel uncovered, so that the silhouette
 //                         stage is scored apart from background learning
 //   --only TEXT           only the clips whose folder name contains TEXT
+//   --set NAME=VALUE      sets a numeric field of vision::EvidenceOptions (a sweep)
 // A frame whose true and computed silhouettes are both empty scores 1.
 
 #include <algorithm>
@@ -44,7 +47,43 @@ struct Flags {
   std::string dump;
   std::string only;
   bool oracle = false;
+  takeoff::vision::EvidenceOptions options;
 };
+
+// Sets one numeric field of EvidenceOptions from NAME=VALUE (--set).
+void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* options) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos) throw takeoff::UsageError("--set wants NAME=VALUE, got '" + text + "'");
+  const std::string name = text.substr(0, eq);
+  const float value = std::stof(text.substr(eq + 1));
+  struct Field {
+    const char* name;
+    float* value;
+  };
+  const Field fields[] = {
+      {"strong_sigmas", &options->strong_sigmas},
+      {"min_seed_contrast", &options->min_seed_contrast},
+      {"weak_sigmas", &options->weak_sigmas},
+      {"min_weak_contrast", &options->min_weak_contrast},
+      {"shadow_min_ratio", &options->shadow_min_ratio},
+      {"shadow_max_ratio", &options->shadow_max_ratio},
+      {"shadow_chroma_sigmas", &options->shadow_chroma_sigmas},
+      {"min_region_fraction", &options->min_region_fraction},
+      {"max_hole_fraction", &options->max_hole_fraction},
+      {"fragment_margin", &options->fragment_margin},
+  };
+  for (const Field& field : fields) {
+    if (name == field.name) {
+      *field.value = value;
+      return;
+    }
+  }
+  if (name == "refine_outline") {
+    options->refine_outline = value != 0.0f;
+    return;
+  }
+  throw takeoff::UsageError("--set: unknown option '" + name + "'");
+}
 
 struct ClipResult {
   std::string name;
@@ -52,6 +91,8 @@ struct ClipResult {
   double worst_frame = 1;
   double missed = 0;  // missed pixels over true pixels, summed over the clip
   double extra = 0;   // extra pixels over true pixels
+  double missed_deep = 0;  // ... of them more than 1.5 px inside the true outline
+  double extra_far = 0;    // ... more than 1.5 px outside it
   double background_error = 0;  // mean |learned - oracle| where the athlete ever was, levels
   int frames = 0;
   double fps = 0;
@@ -139,9 +180,10 @@ ClipResult RunClip(const fs::path& dir, const Flags& flags) {
     cv::imwrite(flags.dump + "/" + result.name + "_bg.png", bg);
   }
 
-  takeoff::vision::EvidenceExtractor extractor(model);
+  takeoff::vision::EvidenceExtractor extractor(model, flags.options);
   takeoff::vision::Evidence evidence;
   double sum = 0, missed = 0, extra = 0, truth_area = 0, seconds = learn_seconds;
+  double missed_deep = 0, extra_far = 0;
   for (size_t k = 0; k < frames.size(); ++k) {
     const auto frame_start = std::chrono::steady_clock::now();
     extractor.Compute(frames[k], &evidence);
@@ -151,6 +193,15 @@ ClipResult RunClip(const fs::path& dir, const Flags& flags) {
     const double iou = Iou(found, truth);
     missed += cv::countNonZero(truth & ~found);
     extra += cv::countNonZero(found & ~truth);
+    {
+      // Where the errors lie: on the true outline (within 1.5 px, what mixed
+      // pixels and a 1 px offset give) or beyond it.
+      cv::Mat inside, outside;
+      cv::distanceTransform(truth, inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+      cv::distanceTransform(~truth, outside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+      missed_deep += cv::countNonZero((inside > 1.5) & ~found);
+      extra_far += cv::countNonZero((outside > 1.5) & found);
+    }
     truth_area += cv::countNonZero(truth);
     if (!flags.dump.empty() && k % 10 == 0) {
       // frame | computed (white) over truth (red where missed, blue where extra)
@@ -163,6 +214,18 @@ ClipResult RunClip(const fs::path& dir, const Flags& flags) {
       char name[32];
       std::snprintf(name, sizeof(name), "_%04zu.png", k);
       cv::imwrite(flags.dump + "/" + result.name + name, both);
+      // ... and the athlete zoomed 4 times: frame, background, error map.
+      const cv::Rect all(0, 0, frames[k].cols, frames[k].rows);
+      cv::Rect box = cv::boundingRect(found | truth);
+      if (box.area() > 0) {
+        box = cv::Rect(box.x - 6, box.y - 6, box.width + 12, box.height + 12) & all;
+        cv::Mat bg, zoom;
+        model.mean().convertTo(bg, CV_8UC3);
+        cv::hconcat(std::vector<cv::Mat>{frames[k](box), bg(box), overlay(box)}, zoom);
+        cv::resize(zoom, zoom, cv::Size(), 4, 4, cv::INTER_NEAREST);
+        std::snprintf(name, sizeof(name), "_%04zu_zoom.png", k);
+        cv::imwrite(flags.dump + "/" + result.name + name, zoom);
+      }
     }
     sum += iou;
     result.worst_frame = std::min(result.worst_frame, iou);
@@ -171,6 +234,8 @@ ClipResult RunClip(const fs::path& dir, const Flags& flags) {
   result.iou = sum / result.frames;
   result.missed = missed / std::max(truth_area, 1.0);
   result.extra = extra / std::max(truth_area, 1.0);
+  result.missed_deep = missed_deep / std::max(truth_area, 1.0);
+  result.extra_far = extra_far / std::max(truth_area, 1.0);
   result.fps = result.frames / std::max(seconds, 1e-9);
   return result;
 }
@@ -183,6 +248,8 @@ Flags ParseFlags(int argc, char** argv) {
       flags.dump = argv[++i];
     } else if (arg == "--only" && i + 1 < argc) {
       flags.only = argv[++i];
+    } else if (arg == "--set" && i + 1 < argc) {
+      SetOption(argv[++i], &flags.options);
     } else if (arg == "--oracle-background") {
       flags.oracle = true;
     } else if (flags.devset.empty() && arg.rfind("--", 0) != 0) {
@@ -209,14 +276,15 @@ int main(int argc, char** argv) {
     }
     std::sort(clips.begin(), clips.end());
     if (clips.empty()) throw takeoff::InputError("no clips in '" + flags.devset + "'");
-    std::printf("%-24s %7s %8s %7s %7s %8s %7s %7s\n", "clip", "IoU", "worst fr", "missed",
-                "extra", "bg err", "frames", "fps");
+    std::printf("%-24s %7s %8s %7s %7s %7s %7s %8s %7s %7s\n", "clip", "IoU", "worst fr",
+                "missed", "deep", "extra", "far", "bg err", "frames", "fps");
     double sum = 0, worst = 1;
     std::string worst_name;
     for (const auto& dir : clips) {
       const ClipResult r = RunClip(dir, flags);
-      std::printf("%-24s %7.4f %8.4f %7.4f %7.4f %8.2f %7d %7.1f\n", r.name.c_str(), r.iou,
-                  r.worst_frame, r.missed, r.extra, r.background_error, r.frames, r.fps);
+      std::printf("%-24s %7.4f %8.4f %7.4f %7.4f %7.4f %7.4f %8.2f %7d %7.1f\n", r.name.c_str(),
+                  r.iou, r.worst_frame, r.missed, r.missed_deep, r.extra, r.extra_far,
+                  r.background_error, r.frames, r.fps);
       std::fflush(stdout);
       sum += r.iou;
       if (r.iou < worst) {
@@ -231,7 +299,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "silhouette_accuracy: %s\n", e.what());
     std::fprintf(stderr,
                  "usage: silhouette_accuracy DEVSET_DIR [--dump DIR] [--oracle-background] "
-                 "[--only TEXT]\n");
+                 "[--only TEXT] [--set NAME=VALUE]...\n");
     return static_cast<int>(e.code());
   }
   return 0;

@@ -223,6 +223,8 @@ void EvidenceOptions::Check() const {
   CheckOption(min_seed_contrast >= 0.0f, "min_seed_contrast", min_seed_contrast,
               "min_seed_contrast >= 0");
   CheckOption(weak_sigmas > 0.0f, "weak_sigmas", weak_sigmas, "weak_sigmas > 0");
+  CheckOption(min_weak_contrast >= 0.0f, "min_weak_contrast", min_weak_contrast,
+              "min_weak_contrast >= 0");
   CheckOption(strong_sigmas > weak_sigmas, "strong_sigmas", strong_sigmas,
               "strong_sigmas > weak_sigmas");
   CheckOption(shadow_min_ratio > 0.0f && shadow_min_ratio < 1.0f, "shadow_min_ratio",
@@ -307,6 +309,7 @@ void EvidenceExtractor::ForegroundScores(float gain, Evidence* evidence) {
   const float chroma2 = options_.shadow_chroma_sigmas * options_.shadow_chroma_sigmas;
   const float lo = options_.shadow_min_ratio, hi = options_.shadow_max_ratio;
   const float seed2 = options_.min_seed_contrast * options_.min_seed_contrast;
+  const float weak_levels2 = options_.min_weak_contrast * options_.min_weak_contrast;
   const int cols = strong_.cols;
   float* __restrict levels = row_levels_.data();
   int weak_count = 0;
@@ -358,8 +361,9 @@ void EvidenceExtractor::ForegroundScores(float gain, Evidence* evidence) {
                     : (t <= -kSigmoidRange
                            ? 0.0f
                            : sigmoid_[static_cast<int>((t + kSigmoidRange) * kSigmoidSteps + 0.5f)]);
-      weak[x] = d2 > weak2 ? 255 : 0;
-      weak_count += d2 > weak2 ? 1 : 0;
+      const bool is_weak = d2 > weak2 && levels[x] > weak_levels2;
+      weak[x] = is_weak ? 255 : 0;
+      weak_count += is_weak ? 1 : 0;
       strong[x] = d2 > strong2 && levels[x] > seed2 ? 255 : 0;
     }
   }

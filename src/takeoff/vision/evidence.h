@@ -79,6 +79,8 @@ struct EvidenceOptions {
                                      // noise around a moving athlete is not in the
                                      // background's noise), >= 0
   float weak_sigmas = 3.5f;          // difference that extends a seeded region, > 0
+  float min_weak_contrast = 10.0f;   // ... and at least this many levels (Euclidean over B, G,
+                                     // R), >= 0
   float shadow_min_ratio = 0.4f;     // darkest shadow: frame / background brightness, (0, 1)
   float shadow_max_ratio = 0.95f;    // lightest shadow, in (shadow_min_ratio, 1]
   float shadow_chroma_sigmas = 3.0f; // chromaticity agreement of a shadow, noise std-devs, > 0
