@@ -1,6 +1,7 @@
 #include "takeoff/pipeline/video_analysis.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "takeoff/core/error.h"
 #include "takeoff/core/progress.h"
 #include "takeoff/io/video_source.h"
+#include "takeoff/pipeline/detection_ahead.h"
 #include "takeoff/track/camera_setup.h"
 #include "takeoff/track/frame_record.h"
 #include "takeoff/track/initialise.h"
@@ -128,7 +130,6 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
 
   const auto tracking_start = Clock::now();
   vision::EvidenceExtractor extractor(background, options.evidence);
-  vision::Evidence evidence;
   std::optional<Setup> setup;
   std::unique_ptr<Skeleton> skeleton;
   std::unique_ptr<MassModel> masses;
@@ -136,7 +137,6 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
   std::unique_ptr<track::Tracker> tracker;
   std::vector<track::TrackedFrame> finished;
   std::vector<io::FrameRecord> records;
-  track::KeypointEvidence keypoints;
   double radius_scale = 1.0;
   const double fps = properties.fps;
 
@@ -150,41 +150,76 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
     records.push_back(std::move(r));
   };
 
+  // Two frames in flight: frame t is tracked while the keypoint detector (if
+  // any) works on frame t + 1, whose evidence is already computed.
   ProgressBar bar("tracking", properties.frame_count, options.progress);
-  cv::Mat frame;
-  io::FrameStamp stamp;
-  while (source->Read(&frame, &stamp)) {
-    extractor.Compute(frame, &evidence);
-    if (!options.silhouettes_dir.empty()) UseGivenSilhouette(options.silhouettes_dir, stamp.index, &evidence);
-    if (!tracker) setup = SetupFrom(evidence, options, properties);
+  struct Slot {
+    cv::Mat frame;
+    io::FrameStamp stamp;
+    vision::Evidence evidence;
+    track::KeypointEvidence keypoints;
+    bool detected = false;
+  };
+  std::array<Slot, 2> slots;
+  std::optional<DetectionAhead> ahead;
+  if (options.keypoints != nullptr) ahead.emplace(options.keypoints);
+  // Reads and prepares the next frame into `slot`; false at the end.
+  auto read = [&](Slot* slot) {
+    if (!source->Read(&slot->frame, &slot->stamp)) return false;
+    extractor.Compute(slot->frame, &slot->evidence);
+    if (!options.silhouettes_dir.empty()) {
+      UseGivenSilhouette(options.silhouettes_dir, slot->stamp.index, &slot->evidence);
+    }
+    return true;
+  };
+  // Where the detector should look in `slot`'s frame: its silhouette, kept
+  // to the tracker's expectation when there is one (another person merged
+  // into the silhouette does not drag the crop away).
+  auto hint = [&](const Slot& slot) {
+    cv::Rect box = slot.evidence.status.no_person ? cv::Rect() : slot.evidence.status.athlete_box;
+    if (tracker) {
+      const cv::Rect expected = tracker->ExpectedBox();
+      if (expected.area() > 0) box = box.area() > 0 && (box & expected).area() > 0 ? (box & expected) : expected;
+    }
+    return box;
+  };
+  bool have = read(&slots[0]);
+  if (have && ahead) ahead->Start(slots[0].stamp.index, &slots[0].frame, hint(slots[0]), &slots[0].keypoints);
+  for (int current = 0; have; current = 1 - current) {
+    Slot& slot = slots[current];
+    if (ahead) slot.detected = ahead->Wait();
+    Slot& next = slots[1 - current];
+    const bool have_next = read(&next);
+    if (!tracker) setup = SetupFrom(slot.evidence, options, properties);
     if (setup && !tracker) {
       skeleton = std::make_unique<Skeleton>(DefaultDimensions(setup->athlete));
       masses = std::make_unique<MassModel>(setup->athlete, *skeleton);
       track::BodySolids solids = track::MakeBodySolids(*skeleton, DefaultSegmentShapes(*skeleton));
       track::FrameTarget target;
-      target.Prepare(evidence, options.tracker.scoring.cover_samples);
+      target.Prepare(slot.evidence, options.tracker.scoring.cover_samples);
       radius_scale = track::FitRadiusScale(*skeleton, solids, setup->camera, options.tracker.scoring, target,
-                                           evidence.status.athlete_box, {0.9, 1.0, 1.1, 1.2, 1.35},
+                                           slot.evidence.status.athlete_box, {0.9, 1.0, 1.1, 1.2, 1.35},
                                            4, options.tracker.start_fit);
       track::ScaleRadii(radius_scale, &solids);
       scorer = std::make_unique<track::PoseScorer>(*skeleton, solids, setup->camera, options.tracker.scoring);
       tracker = std::make_unique<track::Tracker>(*scorer, fps, options.tracker);
     }
+    // The detector's view of the next frame, while this one is tracked.
+    if (have_next && ahead) ahead->Start(next.stamp.index, &next.frame, hint(next), &next.keypoints);
     if (tracker) {
       finished.clear();
-      const bool detected =
-          options.keypoints != nullptr &&
-          options.keypoints->Detect(stamp.index, frame, evidence.status.athlete_box, &keypoints);
-      tracker->Push(stamp.index, evidence, &finished, detected ? &keypoints : nullptr);
+      tracker->Push(slot.stamp.index, slot.evidence, &finished, slot.detected ? &slot.keypoints : nullptr);
       for (const track::TrackedFrame& t : finished) record(t);
     } else {
       track::TrackedFrame t;
-      t.frame = stamp.index;
-      t.status = evidence.status.no_person ? io::FrameStatus::kLost : io::FrameStatus::kInitialising;
+      t.frame = slot.stamp.index;
+      t.status = slot.evidence.status.no_person ? io::FrameStatus::kLost : io::FrameStatus::kInitialising;
       record(t);
     }
-    bar.Update(stamp.index + 1);
+    bar.Update(slot.stamp.index + 1);
+    have = have_next;
   }
+  if (ahead) ahead->Wait();
   if (tracker) {
     finished.clear();
     tracker->Finish(&finished);

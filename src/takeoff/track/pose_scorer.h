@@ -139,6 +139,7 @@ class PoseScorer {
 
   const Skeleton& skeleton() const { return skeleton_; }
   const Camera& camera() const { return camera_; }
+  const BodySolids& solids() const { return solids_; }
   const ScoringOptions& options() const { return options_; }
 
  private:

@@ -174,6 +174,28 @@ void Tracker::Push(int64_t frame, const vision::Evidence& evidence, std::vector<
   EmitFiltered(false, finished);
 }
 
+cv::Rect Tracker::ExpectedBox(double margin) const {
+  if (mode_ == Mode::kSearching || filters_.empty()) return {};
+  SegmentPoses world_from_segment;
+  ForwardKinematics(scorer_.skeleton(), filters_[0]->best_pose(), &world_from_segment);
+  ImageCapsules capsules;
+  ProjectSolids(scorer_.camera(), scorer_.solids(), world_from_segment, &capsules);
+  float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
+  for (const ImageCapsule& c : capsules) {
+    if (!c.visible) continue;
+    for (const auto& [p, r] : {std::pair(c.a, c.radius_a), std::pair(c.b, c.radius_b)}) {
+      x0 = std::min(x0, p.x() - r);
+      y0 = std::min(y0, p.y() - r);
+      x1 = std::max(x1, p.x() + r);
+      y1 = std::max(y1, p.y() + r);
+    }
+  }
+  if (!(x1 > x0 && y1 > y0)) return {};
+  const float grow = static_cast<float>(margin) * std::max(x1 - x0, y1 - y0);
+  return cv::Rect(cv::Point(static_cast<int>(std::floor(x0 - grow)), static_cast<int>(std::floor(y0 - grow))),
+                  cv::Point(static_cast<int>(std::ceil(x1 + grow)), static_cast<int>(std::ceil(y1 + grow))));
+}
+
 void Tracker::Finish(std::vector<TrackedFrame>* finished) {
   if (mode_ != Mode::kSearching) EndTrack(low_streak_ >= options_.lost_after ? low_streak_ : 0, finished);
 }

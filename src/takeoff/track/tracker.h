@@ -69,6 +69,11 @@ class Tracker {
   // Appends every frame still pending.
   void Finish(std::vector<TrackedFrame>* finished);
 
+  // Where the athlete's body is expected in the next frame: the image box of
+  // the best pose of the last frame, grown by `margin` of its size on every
+  // side (the motion of a frame or two). Empty while no athlete is tracked.
+  cv::Rect ExpectedBox(double margin = 0.25) const;
+
  private:
   enum class Mode { kSearching, kDeciding, kTracking };
   struct Pending {
