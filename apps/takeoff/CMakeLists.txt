@@ -6,6 +6,7 @@ add_executable(takeoff
   evidence_command.cc
   history_command.cc
   info_command.cc
+  live_command.cc
   report_command.cc
   synth_command.cc
   train_command.cc)

@@ -34,5 +34,6 @@ Subcommand AddReportCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddHistoryCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddTrainCommand(CLI::App& parent, const GlobalFlags& global);
 Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global);
+Subcommand AddLiveCommand(CLI::App& parent, const GlobalFlags& global);
 
 }  // namespace takeoff::app

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   commands.push_back(takeoff::app::AddHistoryCommand(app, global));
   commands.push_back(takeoff::app::AddTrainCommand(app, global));
   commands.push_back(takeoff::app::AddAnalyzeCommand(app, global));
+  commands.push_back(takeoff::app::AddLiveCommand(app, global));
 
   try {
     app.parse(argc, argv);
