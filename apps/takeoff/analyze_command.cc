@@ -126,7 +126,7 @@ Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global) {
   app->add_option("--cue", flags->cue,
                   "Learned keypoint detector inside the tracker: none, movenet-lightning or movenet-thunder")
       ->check(CLI::IsMember({"none", "movenet-lightning", "movenet-thunder"}));
-  app->add_option("--cue-weight", flags->cue_weight, "Weight of the keypoint-detector term (default 1)")
+  app->add_option("--cue-weight", flags->cue_weight, "Weight of the keypoint-detector term (default 30)")
       ->check(CLI::Range(0.0, 1000.0));
   app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 256));

@@ -203,5 +203,120 @@ TEST(Tracker, ABodyThatVanishesEndsTheTrackInLostFrames) {
   }
 }
 
+
+// The detector's view of `pose`: every cue joint's projection, one candidate
+// each at full score; left and right exchanged when `swap`.
+KeypointEvidence CueOf(const World& world, const Pose& pose, bool swap = false) {
+  const Keypoints k = KeypointsFromPose(world.skeleton, pose);
+  const Keypoint sides[][2] = {{Keypoint::kLeftShoulder, Keypoint::kRightShoulder},
+                               {Keypoint::kLeftElbow, Keypoint::kRightElbow},
+                               {Keypoint::kLeftWrist, Keypoint::kRightWrist},
+                               {Keypoint::kLeftHip, Keypoint::kRightHip},
+                               {Keypoint::kLeftKnee, Keypoint::kRightKnee},
+                               {Keypoint::kLeftAnkle, Keypoint::kRightAnkle}};
+  KeypointEvidence cue;
+  cue.cell_px = 2;
+  for (int pair = 0; pair < 6; ++pair) {
+    for (int side = 0; side < 2; ++side) {
+      const Keypoint seen = sides[pair][swap ? 1 - side : side];
+      const auto joint = static_cast<CueJoint>(1 + 2 * pair + side);
+      cue.Add(joint, world.camera.Project(k[static_cast<int>(seen)])->cast<float>(), 1.0f);
+    }
+  }
+  return cue;
+}
+
+TEST(PoseScorer, WithoutACueTheCostIsUnchanged) {
+  const World world;
+  const Pose truth = TruePose(world);
+  PoseVector step = PoseVector::Zero();
+  step[kJointIndex + static_cast<int>(Dof::kLeftKneeFlexion)] = 0.3;
+  const Pose pose = ApplyStep(truth, step);
+  vision::Evidence evidence;
+  DrawEvidence(world, &truth, &evidence);
+  FrameTarget target;
+  target.Prepare(evidence, 160);
+  const double none = world.scorer.Cost(pose, target, MotionPrior());
+  const KeypointEvidence empty;
+  target.SetKeypoints(&empty);
+  EXPECT_EQ(world.scorer.Cost(pose, target, MotionPrior()), none);
+  ScoringOptions off;
+  off.cue_weight = 0;
+  const PoseScorer without(world.skeleton, world.solids, world.camera, off);
+  const KeypointEvidence cue = CueOf(world, truth);
+  target.SetKeypoints(&cue);
+  EXPECT_EQ(without.Cost(pose, target, MotionPrior()), none);
+  // And Prepare() forgets the last frame's detections.
+  target.Prepare(evidence, 160);
+  EXPECT_EQ(target.keypoints(), nullptr);
+}
+
+TEST(PoseScorer, TheCueDrawsJointsToTheDetectionsAndASwapCostsOnlyThePenalty) {
+  const World world;
+  const Pose truth = TruePose(world);
+  vision::Evidence evidence;
+  DrawEvidence(world, &truth, &evidence);
+  FrameTarget target;
+  target.Prepare(evidence, 160);
+  const KeypointEvidence cue = CueOf(world, truth);
+  target.SetKeypoints(&cue);
+  std::array<double, kMaxResiduals> residuals;
+  FitQuality at_truth;
+  world.scorer.Residuals(truth, target, MotionPrior(), residuals.data(), &at_truth);
+  EXPECT_LT(at_truth.cue_cost, 1e-6);
+  PoseVector step = PoseVector::Zero();
+  step[kJointIndex + static_cast<int>(Dof::kRightShoulderFlexion)] = 0.4;
+  FitQuality moved;
+  world.scorer.Residuals(ApplyStep(truth, step), target, MotionPrior(), residuals.data(), &moved);
+  EXPECT_GT(moved.cue_cost, 1.0);
+  // Sides swapped by the detector: at most the penalty for each of the six pairs.
+  const KeypointEvidence swapped = CueOf(world, truth, true);
+  target.SetKeypoints(&swapped);
+  FitQuality crossed;
+  world.scorer.Residuals(truth, target, MotionPrior(), residuals.data(), &crossed);
+  const ScoringOptions& o = world.scorer.options();
+  EXPECT_LE(crossed.cue_cost, 6 * o.cue_swap_penalty * o.cue_weight * (1 + 1e-5));
+  EXPECT_GT(crossed.cue_cost, 0.0);
+}
+
+// Tracks the motion with a detector that sees every frame, swapping the
+// sides of every limb on frames [swap_from, swap_to).
+std::vector<TrackedFrame> TrackWithCue(const World& world, int frames, int swap_from, int swap_to) {
+  TrackerOptions options;
+  options.filter.num_threads = 2;
+  options.decision_s = 0.1;
+  Tracker tracker(world.scorer, 30.0, options);
+  std::vector<TrackedFrame> out;
+  vision::Evidence evidence;
+  for (int k = 0; k < frames; ++k) {
+    const Pose truth = TruePose(world, k / 30.0);
+    DrawEvidence(world, &truth, &evidence);
+    const KeypointEvidence cue = CueOf(world, truth, k >= swap_from && k < swap_to);
+    tracker.Push(k, evidence, &out, &cue);
+  }
+  tracker.Finish(&out);
+  return out;
+}
+
+TEST(Tracker, KeepsTheLimbsSidesThroughADetectorThatSwapsThem) {
+  const World world;
+  const std::vector<TrackedFrame> out = TrackWithCue(world, 16, 5, 12);
+  ASSERT_EQ(out.size(), 16u);
+  for (int k = 0; k < 16; ++k) {
+    ASSERT_TRUE(out[k].pose) << k;
+    const Pose truth = TruePose(world, k / 30.0);
+    const Keypoints t = KeypointsFromPose(world.skeleton, truth);
+    const Keypoints r = KeypointsFromPose(world.skeleton, *out[k].pose);
+    auto pixel = [&](const Keypoints& points, Keypoint keypoint) {
+      return *world.camera.Project(points[static_cast<int>(keypoint)]);
+    };
+    // The tracked left wrist is where the true left wrist is, not the right.
+    const double apart = (pixel(t, Keypoint::kLeftWrist) - pixel(t, Keypoint::kRightWrist)).norm();
+    ASSERT_GT(apart, 6.0) << k;
+    EXPECT_LT((pixel(r, Keypoint::kLeftWrist) - pixel(t, Keypoint::kLeftWrist)).norm(), 0.5 * apart) << k;
+    EXPECT_LT(KeypointError2d(world, *out[k].pose, truth), 4.0) << k;
+  }
+}
+
 }  // namespace
 }  // namespace takeoff::track

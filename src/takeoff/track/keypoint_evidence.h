@@ -18,7 +18,8 @@
 namespace takeoff::track {
 
 // The joints a COCO-style detector reports that the body model has a point
-// for (the eyes and ears are left out: they add little to the nose).
+// for (the eyes and ears are left out: they add little to the nose). Each
+// left joint is followed by its right one (the scorer pairs them).
 enum class CueJoint : int {
   kNose = 0,
   kLeftShoulder,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "takeoff/core/error.h"
 #include "takeoff/track/pose_space.h"
@@ -24,6 +25,7 @@ void ScoringOptions::Check() const {
   CheckOption(cue_weight >= 0, "scoring.cue_weight", cue_weight, "must be >= 0");
   CheckOption(cue_sigma_px > 0, "scoring.cue_sigma_px", cue_sigma_px, "must be > 0");
   CheckOption(cue_clamp > 0, "scoring.cue_clamp", cue_clamp, "must be > 0");
+  CheckOption(cue_swap_penalty >= 0, "scoring.cue_swap_penalty", cue_swap_penalty, "must be >= 0");
   CheckOption(cue_min_score >= 0 && cue_min_score <= 1, "scoring.cue_min_score", cue_min_score, "must be in [0, 1]");
 }
 
@@ -312,35 +314,68 @@ double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const 
   return cost;
 }
 
+namespace {
+
+// Weighted cost of a model joint at `pixel` (nullopt: behind the camera)
+// against one detected joint's candidates; 0 when the detector has nothing
+// it trusts there. Cauchy-robust: quadratic within a few sigma, logarithmic
+// beyond, so the pull on a joint is bounded (a wrong detection cannot drag
+// the body) but never zero (a fast limb far from its prediction is still
+// drawn in).
+float CueJointCost(const std::optional<Eigen::Vector2d>& pixel, const KeypointEvidence& keypoints, int joint,
+                   const ScoringOptions& options, float sigma) {
+  const int count = keypoints.count[joint];
+  if (count == 0) return 0;
+  const auto& candidates = keypoints.candidates[joint];
+  const float best_score = candidates[0].score;
+  if (best_score < options.cue_min_score || best_score <= 0) return 0;
+  const float clamp2 = options.cue_clamp * options.cue_clamp;
+  float cost = 4.0f * clamp2;
+  if (pixel) {
+    const Eigen::Vector2f p = pixel->cast<float>();
+    for (int k = 0; k < count; ++k) {
+      // A weaker peak costs up to two sigma more than the strongest.
+      const float offset = 4.0f * (1.0f - candidates[k].score / best_score);
+      const float d2 = (p - candidates[k].pixel).squaredNorm() / (sigma * sigma);
+      cost = std::min(cost, clamp2 * std::log1p(d2 / clamp2) + offset);
+    }
+  }
+  return options.cue_weight * best_score * cost;
+}
+
+}  // namespace
+
 void PoseScorer::CueResiduals(const SegmentPoses& world_from_segment, const KeypointEvidence* keypoints,
                               double* residuals) const {
   std::fill(residuals, residuals + kNumCueJoints, 0.0);
   if (keypoints == nullptr || options_.cue_weight <= 0) return;
   const float sigma = std::max(options_.cue_sigma_px, 0.5f * keypoints->cell_px);
-  const float clamp2 = options_.cue_clamp * options_.cue_clamp;
+  std::array<std::optional<Eigen::Vector2d>, kNumCueJoints> pixels;
   for (int j = 0; j < kNumCueJoints; ++j) {
-    const int count = keypoints->count[j];
-    if (count == 0) continue;
-    const auto& candidates = keypoints->candidates[j];
-    const float best_score = candidates[0].score;
-    if (best_score < options_.cue_min_score || best_score <= 0) continue;
+    if (keypoints->count[j] == 0) continue;
     const CueJointPoint& point = cue_points_[j];
-    const auto pixel =
-        camera_.Project(world_from_segment[static_cast<int>(point.segment)] * point.in_segment);
-    // Cauchy-robust: quadratic within a few sigma, logarithmic beyond, so
-    // the pull on a joint is bounded (a wrong detection cannot drag the body)
-    // but never zero (a fast limb far from its prediction is still drawn in).
-    float cost = 4.0f * clamp2;  // behind the camera
-    if (pixel) {
-      const Eigen::Vector2f p = pixel->cast<float>();
-      for (int k = 0; k < count; ++k) {
-        // A weaker peak costs up to two sigma more than the strongest.
-        const float offset = 4.0f * (1.0f - candidates[k].score / best_score);
-        const float d2 = (p - candidates[k].pixel).squaredNorm() / (sigma * sigma);
-        cost = std::min(cost, clamp2 * std::log1p(d2 / clamp2) + offset);
-      }
+    pixels[j] = camera_.Project(world_from_segment[static_cast<int>(point.segment)] * point.in_segment);
+  }
+  const int nose = static_cast<int>(CueJoint::kNose);
+  residuals[nose] = std::sqrt(CueJointCost(pixels[nose], *keypoints, nose, options_, sigma));
+  // Left and right in pairs (they follow each other in CueJoint): a detector
+  // that swapped the sides of a limb costs a fixed penalty, not the distance
+  // between them, so which limb is which is left to the silhouette, the edges
+  // and the motion, and the detector's sides only lean on the decision.
+  for (int left = nose + 1; left + 1 < kNumCueJoints; left += 2) {
+    const int right = left + 1;
+    const float straight_left = CueJointCost(pixels[left], *keypoints, left, options_, sigma);
+    const float straight_right = CueJointCost(pixels[right], *keypoints, right, options_, sigma);
+    const float crossed_left = CueJointCost(pixels[left], *keypoints, right, options_, sigma);
+    const float crossed_right = CueJointCost(pixels[right], *keypoints, left, options_, sigma);
+    const float penalty = options_.cue_swap_penalty * options_.cue_weight;
+    if (straight_left + straight_right <= crossed_left + crossed_right + penalty) {
+      residuals[left] = std::sqrt(straight_left);
+      residuals[right] = std::sqrt(straight_right);
+    } else {
+      residuals[left] = std::sqrt(crossed_left + 0.5f * penalty);
+      residuals[right] = std::sqrt(crossed_right + 0.5f * penalty);
     }
-    residuals[j] = std::sqrt(options_.cue_weight * best_score * cost);
   }
 }
 

@@ -20,7 +20,9 @@
 //            precision, Cauchy-robust (heavy-tailed: a detector that is
 //            wrong cannot pull harder than at a few sigma) and weighted by the
 //            detector's score, so an unsure detector leaves the decision to
-//            the silhouette and edges;
+//            the silhouette and edges; a left/right pair the detector
+//            swapped costs only a fixed penalty (detectors often confuse the
+//            sides; which limb is which is the body model's to decide);
 //   priors   the joints' Gaussian equilibria (skeleton.h), the motion prior
 //            (distance from the predicted pose in units of the process
 //            noise), feet and hands above the floor, and the lowest of them
@@ -56,10 +58,11 @@ struct ScoringOptions {
   double support_sigma_m = 0.1;   // lowest foot or hand point above the floor, metres, > 0
   double min_head_height_m = 0.3; // head centre below this height is penalised, metres, >= 0
   float shutter = 0.5f;           // exposure as a fraction of the frame time, for the smear, [0, 1]
-  float cue_weight = 1.0f;        // weight of one detected joint at full score, >= 0
+  float cue_weight = 30.0f;       // weight of one detected joint at full score, >= 0
   float cue_sigma_px = 2.5f;      // detector precision, pixels (at least half a heatmap cell), > 0
   float cue_clamp = 3.0f;         // beyond this many sigma a joint's cost grows only logarithmically, > 0
   float cue_min_score = 0.2f;     // joints the detector scores below this are ignored, [0, 1]
+  float cue_swap_penalty = 2.0f;  // cost of a limb whose detected sides are swapped, sigma^2 units, >= 0
   void Check() const;             // throws InvalidOptions naming the field
 };
 
