@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang
   libeigen3-dev libopencv-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev
-  ffmpeg assimp-testmodels chromium
+  ffmpeg assimp-testmodels chromium xvfb
   python3-onnx python3-numpy opencv-doc
 )
 

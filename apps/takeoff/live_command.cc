@@ -5,6 +5,10 @@
 // --out is given, announces each jump on stdout as it lands, logs it to the
 // history database, and prints the latency from frame to overlay at the end.
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -40,6 +44,7 @@ struct LiveFlags {
   std::string background;
   std::string poses;  // diagnostics: poses instead of the tracker
   double learn_s = 1.0;
+  bool learn_whole_video = false;
   double athlete_height = 0;  // 0: not given
   double athlete_mass = 0;    // 0: not given
   std::string sex = "female";
@@ -69,10 +74,34 @@ class InterruptGuard {
   void (*previous_)(int) = SIG_DFL;
 };
 
+// Whether a window can be opened: a display is named and a child process
+// can open a window on it (OpenCV's Qt backend aborts the whole process
+// when the display named cannot be reached, so the first try is not ours).
 bool HaveDisplay() {
   const char* x11 = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
-  return (x11 != nullptr && *x11 != '\0') || (wayland != nullptr && *wayland != '\0');
+  if ((x11 == nullptr || *x11 == '\0') && (wayland == nullptr || *wayland == '\0')) return false;
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      dup2(null, STDOUT_FILENO);
+      dup2(null, STDERR_FILENO);
+    }
+    try {
+      cv::namedWindow("takeoff display probe", cv::WINDOW_AUTOSIZE);
+      cv::destroyAllWindows();
+    } catch (...) {
+      _exit(1);
+    }
+    _exit(0);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return false;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 std::string JumpLine(const pipeline::LiveJump& live) {
@@ -102,6 +131,10 @@ int RunLiveCommand(const LiveFlags& flags, const GlobalFlags& global) {
   if (flags.athlete_mass != 0) options.mass_kg = flags.athlete_mass;
   options.background_path = flags.background;
   options.learn_s = flags.learn_s;
+  options.learn_whole_video = flags.learn_whole_video;
+  if (flags.learn_whole_video && flags.camera >= 0) {
+    throw UsageError("--learn-whole-video is for --video replays, not a camera");
+  }
   options.realtime = flags.realtime;
   options.tracker.filter.num_threads = flags.threads;
   options.tracker.filter.seed = flags.seed;
@@ -139,7 +172,11 @@ int RunLiveCommand(const LiveFlags& flags, const GlobalFlags& global) {
   std::unique_ptr<io::VideoSink> sink;
   double fps = 30.0;
   pipeline::LiveCallbacks callbacks;
-  callbacks.start = [&](const io::VideoProperties& properties) { fps = properties.fps; };
+  callbacks.start = [&](const io::VideoProperties& properties) {
+    fps = properties.fps;
+    // Opened before the first frame, so that its start-up is not a frame's latency.
+    if (window) cv::namedWindow(kWindowName, cv::WINDOW_AUTOSIZE);
+  };
   callbacks.show = [&](int64_t, const cv::Mat& overlay) {
     if (!overlay_path.empty()) {
       if (!sink) sink = std::make_unique<io::VideoSink>(overlay_path, overlay.cols, overlay.rows, fps);
@@ -212,6 +249,9 @@ Subcommand AddLiveCommand(CLI::App& parent, const GlobalFlags& global) {
                   "to measure the rest of the live path");
   app->add_option("--learn-s", flags->learn_s, "Seconds at the start learned as the empty scene (default 1)")
       ->check(CLI::Range(0.1, 60.0));
+  app->add_flag("--learn-whole-video", flags->learn_whole_video,
+                "Replays: learn the empty scene from the whole file first (one pass, as analyze does), "
+                "for recordings with the athlete in the picture from the start");
   app->add_option("--athlete-height", flags->athlete_height, "Standing height, metres (default: measured)")
       ->check(CLI::Range(0.5, 2.5));
   app->add_option("--athlete-mass", flags->athlete_mass, "Body mass, kg (default: from height and sex)")

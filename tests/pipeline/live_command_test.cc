@@ -6,7 +6,11 @@
 // video and bad flags fail with one line and their exit code.
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -183,6 +187,80 @@ TEST(LiveCommand, TracksAClipHeadlessAfterLearningTheEmptyScene) {
   EXPECT_EQ(FramesOf(dir.File("out/live_overlay.mp4")), frames);
 }
 
+// A virtual X server (Debian's xvfb) on a display of its own; stopped with the object.
+class VirtualDisplay {
+ public:
+  VirtualDisplay() {
+    if (std::system("command -v Xvfb >/dev/null 2>&1") != 0) return;
+    const int number = 120 + static_cast<int>(getpid() % 200);
+    const std::string name = ":" + std::to_string(number);
+    pid_ = fork();
+    if (pid_ == 0) {
+      freopen("/dev/null", "w", stdout);
+      freopen("/dev/null", "w", stderr);
+      execlp("Xvfb", "Xvfb", name.c_str(), "-screen", "0", "1280x800x24", "-nolisten", "tcp",
+             static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    const std::string socket = "/tmp/.X11-unix/X" + std::to_string(number);
+    for (int i = 0; i < 500 && !std::filesystem::exists(socket); ++i) usleep(10000);
+    if (std::filesystem::exists(socket)) name_ = name;
+  }
+  ~VirtualDisplay() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  VirtualDisplay(const VirtualDisplay&) = delete;
+  VirtualDisplay& operator=(const VirtualDisplay&) = delete;
+  // The DISPLAY value, "" when no server runs.
+  const std::string& name() const { return name_; }
+
+ private:
+  pid_t pid_ = -1;
+  std::string name_;
+};
+
+// RunTakeoff with DISPLAY set to `display` (and no Wayland display).
+ProgramRun RunWithDisplay(const TempDir& dir, const std::string& display, const std::string& args) {
+  const std::string command = "env -u WAYLAND_DISPLAY DISPLAY=" + display + " '" + TAKEOFF_BINARY + "' " + args +
+                              " >'" + dir.File("stdout") + "' 2>'" + dir.File("stderr") + "' </dev/null";
+  const int status = std::system(command.c_str());
+  ProgramRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = testing::Slurp(dir.File("stdout"));
+  run.err = testing::Slurp(dir.File("stderr"));
+  return run;
+}
+
+// With a display the overlay goes to a window (OpenCV's), replayed at the
+// clip's own frame rate; without one (or with a display that cannot be
+// reached) the session runs headless and says so on one line.
+TEST(LiveCommand, ShowsAWindowWhenThereIsADisplayAndRunsHeadlessWhenNot) {
+  TempDir dir;
+  const std::string clip = dir.File("clip");
+  ASSERT_EQ(RunTakeoff(dir, "-q synth --skill tuck_jump --seed 4 --no-masks --out " + Quote(clip)).exit_code, 0);
+  const std::string args = "live --video " + Quote(clip + "/clip.mp4") + " --poses " + Quote(clip + "/truth.json") +
+                           " --realtime --no-history";
+  const ProgramRun unreachable = RunWithDisplay(dir, ":999", args);
+  EXPECT_EQ(unreachable.exit_code, 0) << unreachable.err;
+  EXPECT_NE(unreachable.err.find("no display; running without a window"), std::string::npos) << unreachable.err;
+  EXPECT_NE(unreachable.out.find("jump 1: tuck_jump"), std::string::npos) << unreachable.out;
+
+  const VirtualDisplay display;
+  if (display.name().empty()) GTEST_SKIP() << "no Xvfb (Debian's xvfb) to give a display";
+  const auto start = std::chrono::steady_clock::now();
+  const ProgramRun shown = RunWithDisplay(dir, display.name(), args);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_EQ(shown.err.find("without a window"), std::string::npos) << shown.err;
+  EXPECT_NE(shown.out.find("jump 1: tuck_jump"), std::string::npos) << shown.out;
+  // --realtime: no faster than the clip's own duration.
+  const io::AnalysisFile truth = io::ReadAnalysisFile(clip + "/truth.json");
+  EXPECT_GE(wall_s, (static_cast<double>(truth.frames.size()) - 1) / truth.video.fps);
+}
+
 TEST(LiveCommand, AMissingCameraIsOneLineAndBadInput) {
   TempDir dir;
   const ProgramRun run = RunTakeoff(dir, "live --camera 99 --no-window --no-history");
@@ -204,7 +282,8 @@ TEST(LiveCommand, AMissingVideoIsOneLineAndBadInput) {
 TEST(LiveCommand, BadFlagsAreUsageErrors) {
   TempDir dir;
   for (const char* flags : {"", "--camera 0 --video x.mp4", "--video x.mp4 --learn-s 0", "--video x.mp4 --sex robot",
-                            "--video x.mp4 --particles 2", "--camera -1", "--video x.mp4 --bogus"}) {
+                            "--video x.mp4 --particles 2", "--camera -1", "--video x.mp4 --bogus",
+                            "--camera 0 --learn-whole-video"}) {
     const ProgramRun run = RunTakeoff(dir, "live --no-window --no-history " + std::string(flags));
     EXPECT_EQ(run.exit_code, 2) << flags << ": " << run.err;
     EXPECT_EQ(Lines(run.err), 1) << flags << ": " << run.err;

@@ -79,6 +79,7 @@ LatencyStats LatencyHistogram::Stats() const {
     for (int i = 0; i < kBins; ++i) {
       seen += counts_[static_cast<size_t>(i)];
       if (seen >= rank) {
+        if (i == 0) return min_s_;  // below 10 us: the smallest value stands for them
         const double centre = kHistogramLowS * std::pow(kHistogramRatio, i + 0.5);
         return std::clamp(centre, min_s_, max_s_);
       }
@@ -376,6 +377,15 @@ LiveSummary LiveSession::Run() {
   }
   if (options_.poses != nullptr) {
     // Diagnostics: the file's poses instead of the tracker (see the header).
+  } else if (options_.learn_whole_video) {
+    if (properties.kind == "camera") {
+      throw UsageError("a camera cannot be learned whole: learn_whole_video is for replayed files");
+    }
+    std::unique_ptr<io::VideoSource> pass = io::OpenVideo(spec_, options_.source);
+    vision::BackgroundLearner learner(options_.background);
+    cv::Mat image;
+    while (pass->Read(&image, nullptr)) learner.Add(image);
+    extractor_ = std::make_unique<vision::EvidenceExtractor>(learner.Learn(), options_.evidence);
   } else if (!options_.background_path.empty()) {
     extractor_ = std::make_unique<vision::EvidenceExtractor>(
         vision::LoadBackgroundImage(options_.background_path, cv::Size(width_, height_)), options_.evidence);

@@ -7,8 +7,9 @@
 //   1. background: an image of the empty scene (background_path), or learned
 //      from the stream's first `learn_s` seconds, during which the athlete
 //      keeps out of the picture (a live camera cannot look at the whole clip
-//      first, as `takeoff analyze` does); then updated slowly where there is
-//      no person (EvidenceOptions::update_rate);
+//      first, as `takeoff analyze` does; a replayed file can, with
+//      learn_whole_video); then updated slowly where there is no person
+//      (EvidenceOptions::update_rate);
 //   2. setup at the first whole, upright silhouette, as in AnalyzeVideo
 //      (video_analysis.h): camera from camera.json or estimated, stature given
 //      or measured, the clone body's width fitted;
@@ -65,6 +66,10 @@ struct LiveAnalysisOptions {
   // logging, drawing) apart from the tracker. Not owned; null = track.
   const io::AnalysisFile* poses = nullptr;
   double learn_s = 1.0;         // seconds at the start learned as the empty scene, > 0
+  // Replays only: learn the background from the whole file first (one pass,
+  // as `takeoff analyze` does) instead of from its first seconds, for
+  // recordings in which the athlete is in the picture from the start.
+  bool learn_whole_video = false;
   bool realtime = false;        // replay a file at its own frame rate (a camera paces itself)
   double window_s = 10.0;       // recent final frames the jump analysis sees, seconds, >= 2
   double analysis_every_s = 0.25;  // how often the window is analysed, seconds, > 0
@@ -100,7 +105,8 @@ struct LatencyStats {
 
 // Quantiles of durations in bounded memory: a histogram of 1 %-wide
 // logarithmic bins from 10 µs to 1000 s (each quantile within 0.5 % of the
-// exact one, clamped to the exact minimum and maximum). Add() allocates nothing.
+// exact one, clamped to the exact minimum and maximum; below 10 µs, the
+// minimum). Add() allocates nothing.
 class LatencyHistogram {
  public:
   // Records one duration, seconds (negative counts as 0).
