@@ -31,7 +31,7 @@ struct AnalyzeFlags {
   std::string background;
   std::string silhouettes;
   std::string keypoints_file;
-  std::string cue = "none";
+  std::string cue = "auto";
   double cue_weight = -1;     // -1: default
   double athlete_height = 0;  // 0: not given
   double athlete_mass = 0;    // 0: not given
@@ -62,10 +62,20 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
     options.keypoints = keypoint_file.get();
   }
   std::unique_ptr<pipeline::DetectorCue> detector;
-  if (flags.cue != "none") {
+  std::string cue_name = flags.cue;
+  if (cue_name == "auto") {
+    // The detector when its model is installed (scripts/setup_models.sh).
+    const bool installed = std::filesystem::exists(cue::DefaultModelDir() / "movenet-lightning.onnx");
+    cue_name = keypoint_file ? "none" : installed ? "movenet-lightning" : "none";
+    if (!installed && !keypoint_file && !global.quiet) {
+      std::fprintf(stderr, "takeoff analyze: no keypoint model in %s (scripts/setup_models.sh installs it); "
+                   "tracking without the learned cue\n", cue::DefaultModelDir().c_str());
+    }
+  }
+  if (cue_name != "none") {
     if (keypoint_file) throw UsageError("--cue and --keypoints-file exclude each other");
     pipeline::DetectorCueOptions cue;
-    cue.detector.model = flags.cue == "movenet-thunder" ? cue::MovenetModel::kThunder : cue::MovenetModel::kLightning;
+    cue.detector.model = cue_name == "movenet-thunder" ? cue::MovenetModel::kThunder : cue::MovenetModel::kLightning;
     detector = std::make_unique<pipeline::DetectorCue>(cue);
     options.keypoints = detector.get();
   }
@@ -124,8 +134,9 @@ Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global) {
                   "Diagnostics: a formats.md file whose 2D keypoints act as the keypoint detector "
                   "(e.g. a synthetic clip's truth.json, to measure a perfect cue)");
   app->add_option("--cue", flags->cue,
-                  "Learned keypoint detector inside the tracker: none, movenet-lightning or movenet-thunder")
-      ->check(CLI::IsMember({"none", "movenet-lightning", "movenet-thunder"}));
+                  "Learned keypoint detector inside the tracker: auto (movenet-lightning when installed), "
+                  "none, movenet-lightning or movenet-thunder")
+      ->check(CLI::IsMember({"auto", "none", "movenet-lightning", "movenet-thunder"}));
   app->add_option("--cue-weight", flags->cue_weight, "Weight of the keypoint-detector term (default 30)")
       ->check(CLI::Range(0.0, 1000.0));
   app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
