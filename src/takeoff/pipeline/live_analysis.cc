@@ -425,7 +425,7 @@ LiveSummary LiveSession::Run() {
     held.frame = stamp.index;
     // Behind schedule, the frame was captured at its due time and waited.
     held.captured = paced && read_start > due ? due + (read_end - read_start) : read_end;
-    if (paced && read_start - due > std::chrono::milliseconds(1)) ++summary_.late_frames;
+    if (paced && Seconds(read_start - due) > 0.5 / fps_) ++summary_.late_frames;
     next = stamp.index + 1;
     ++summary_.frames;
 

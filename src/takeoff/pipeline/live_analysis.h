@@ -142,7 +142,7 @@ struct LiveSummary {
   int64_t tracked_frames = 0;
   int64_t lost_frames = 0;
   int64_t shown_frames = 0;     // overlays handed to show (every frame read, unless stopped early)
-  int64_t late_frames = 0;      // realtime: frames read after their scheduled time
+  int64_t late_frames = 0;      // realtime: frames read more than half a frame after their scheduled time
   int num_jumps = 0;
   bool camera_estimated = false;
   bool stature_measured = false;
