@@ -15,9 +15,8 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
-#include <string>
-
 #include <opencv2/highgui.hpp>
+#include <string>
 
 #include "commands.h"
 #include "takeoff/core/error.h"
@@ -110,8 +109,9 @@ std::string JumpLine(const pipeline::LiveJump& live) {
   std::snprintf(line, sizeof(line),
                 "jump %d: %s, height %.2f m, take-off %.0f\xC2\xB0, speed %.2f m/s, flight %.2f s "
                 "(take-off at %.2f s, frame %lld)",
-                live.number, std::string(io::SkillName(j.skill)).c_str(), j.height_m, j.takeoff_angle_deg,
-                j.takeoff_speed_mps, j.flight_time_s, j.takeoff_time_s, static_cast<long long>(j.takeoff_frame));
+                live.number, std::string(io::SkillName(j.skill)).c_str(), j.height_m,
+                j.takeoff_angle_deg, j.takeoff_speed_mps, j.flight_time_s, j.takeoff_time_s,
+                static_cast<long long>(j.takeoff_frame));
   std::string text = line;
   if (j.num_lost_flight_frames && *j.num_lost_flight_frames > 0) {
     text += "; rests on " + std::to_string(*j.num_lost_flight_frames) + " lost frame(s)";
@@ -151,18 +151,21 @@ int RunLiveCommand(const LiveFlags& flags, const GlobalFlags& global) {
   // Opened first, so a bad database fails before the session.
   std::unique_ptr<report::HistoryDb> db;
   if (!flags.no_history) {
-    db = std::make_unique<report::HistoryDb>(flags.db.empty() ? report::DefaultHistoryPath() : flags.db);
+    db = std::make_unique<report::HistoryDb>(flags.db.empty() ? report::DefaultHistoryPath()
+                                                              : flags.db);
   }
   std::string overlay_path;
   if (!flags.out.empty()) {
     std::error_code error;
     std::filesystem::create_directories(flags.out, error);
     if (error || !std::filesystem::is_directory(flags.out)) {
-      throw Error(ExitCode::kFailure, "cannot create folder '" + flags.out + "': " + error.message());
+      throw Error(ExitCode::kFailure,
+                  "cannot create folder '" + flags.out + "': " + error.message());
     }
     overlay_path = (std::filesystem::path(flags.out) / kLiveOverlayFile).string();
   }
-  const std::string spec = flags.camera >= 0 ? "camera:" + std::to_string(flags.camera) : flags.video;
+  const std::string spec =
+      flags.camera >= 0 ? "camera:" + std::to_string(flags.camera) : flags.video;
 
   bool window = !flags.no_window;
   if (window && !HaveDisplay()) {
@@ -179,7 +182,8 @@ int RunLiveCommand(const LiveFlags& flags, const GlobalFlags& global) {
   };
   callbacks.show = [&](int64_t, const cv::Mat& overlay) {
     if (!overlay_path.empty()) {
-      if (!sink) sink = std::make_unique<io::VideoSink>(overlay_path, overlay.cols, overlay.rows, fps);
+      if (!sink)
+        sink = std::make_unique<io::VideoSink>(overlay_path, overlay.cols, overlay.rows, fps);
       sink->Write(overlay);
     }
     if (!window) return true;
@@ -189,7 +193,8 @@ int RunLiveCommand(const LiveFlags& flags, const GlobalFlags& global) {
       return key != 'q' && key != 27;  // q or Esc ends the session
     } catch (const cv::Exception&) {
       window = false;
-      if (!global.quiet) std::fprintf(stderr, "takeoff live: cannot open a window; running without one\n");
+      if (!global.quiet)
+        std::fprintf(stderr, "takeoff live: cannot open a window; running without one\n");
       return true;
     }
   };
@@ -200,7 +205,8 @@ int RunLiveCommand(const LiveFlags& flags, const GlobalFlags& global) {
       report::SessionInfo session;
       session.athlete = flags.athlete_name;
       session.analysed_at_unix_s = static_cast<int64_t>(std::time(nullptr));
-      session.clip = spec + " (live, frame 0 = stream frame " + std::to_string(live.first_frame) + ")";
+      session.clip =
+          spec + " (live, frame 0 = stream frame " + std::to_string(live.first_frame) + ")";
       session.outputs_dir = flags.out;
       db->LogAnalysis(session, live.analysis);
     }
@@ -214,14 +220,17 @@ int RunLiveCommand(const LiveFlags& flags, const GlobalFlags& global) {
 
   std::printf(
       "latency frame to overlay: median %.1f ms, p95 %.1f ms, max %.1f ms over %lld frames "
-      "(includes the tracker's %d-frame lag, %.0f ms); processing per frame: median %.1f ms, p95 %.1f ms\n",
+      "(includes the tracker's %d-frame lag, %.0f ms); processing per frame: median %.1f ms, p95 "
+      "%.1f ms\n",
       summary.latency.median_ms, summary.latency.p95_ms, summary.latency.max_ms,
       static_cast<long long>(summary.latency.count), summary.tracker_lag_frames,
-      1e3 * summary.tracker_lag_frames / summary.fps, summary.processing.median_ms, summary.processing.p95_ms);
+      1e3 * summary.tracker_lag_frames / summary.fps, summary.processing.median_ms,
+      summary.processing.p95_ms);
   std::fflush(stdout);
   if (!global.quiet) {
     std::string line = "takeoff live: " + summary.message + "; stream " + summary.stream_status;
-    if (summary.late_frames > 0) line += ", " + std::to_string(summary.late_frames) + " frames behind schedule";
+    if (summary.late_frames > 0)
+      line += ", " + std::to_string(summary.late_frames) + " frames behind schedule";
     if (summary.stopped) line += ", stopped";
     if (sink) line += "; wrote " + overlay_path;
     std::fprintf(stderr, "%s\n", line.c_str());
@@ -234,36 +243,47 @@ int RunLiveCommand(const LiveFlags& flags, const GlobalFlags& global) {
 Subcommand AddLiveCommand(CLI::App& parent, const GlobalFlags& global) {
   auto flags = std::make_shared<LiveFlags>();
   CLI::App* app = parent.add_subcommand(
-      "live", "Track a camera (or replay a video as one), show the overlay, announce and log each jump");
-  CLI::Option* camera = app->add_option("--camera", flags->camera, "Camera device number")->check(CLI::Range(0, 1000));
-  CLI::Option* video = app->add_option("--video", flags->video, "Video file or image sequence, replayed as a camera");
+      "live",
+      "Track a camera (or replay a video as one), show the overlay, announce and log each jump");
+  CLI::Option* camera = app->add_option("--camera", flags->camera, "Camera device number")
+                            ->check(CLI::Range(0, 1000));
+  CLI::Option* video = app->add_option("--video", flags->video,
+                                       "Video file or image sequence, replayed as a camera");
   camera->excludes(video);
-  app->add_flag("--realtime", flags->realtime, "Replay --video at its own frame rate (default: as fast as it goes)");
+  app->add_flag("--realtime", flags->realtime,
+                "Replay --video at its own frame rate (default: as fast as it goes)");
   app->add_flag("--no-window", flags->no_window, "No window (headless; also without a display)");
   app->add_option("--out", flags->out, "Folder for live_overlay.mp4 (default: no file)");
   app->add_option("--camera-file", flags->camera_file, "camera.json (intrinsics; pose optional)");
   app->add_option("--background", flags->background,
                   "Image of the empty scene (default: learned from the first --learn-s seconds)");
-  app->add_option("--poses", flags->poses,
-                  "Diagnostics: poses (truth.json or analysis.json of the same video) instead of the tracker, "
-                  "to measure the rest of the live path");
-  app->add_option("--learn-s", flags->learn_s, "Seconds at the start learned as the empty scene (default 1)")
+  app->add_option(
+      "--poses", flags->poses,
+      "Diagnostics: poses (truth.json or analysis.json of the same video) instead of the tracker, "
+      "to measure the rest of the live path");
+  app->add_option("--learn-s", flags->learn_s,
+                  "Seconds at the start learned as the empty scene (default 1)")
       ->check(CLI::Range(0.1, 60.0));
-  app->add_flag("--learn-whole-video", flags->learn_whole_video,
-                "Replays: learn the empty scene from the whole file first (one pass, as analyze does), "
-                "for recordings with the athlete in the picture from the start");
-  app->add_option("--athlete-height", flags->athlete_height, "Standing height, metres (default: measured)")
+  app->add_flag(
+      "--learn-whole-video", flags->learn_whole_video,
+      "Replays: learn the empty scene from the whole file first (one pass, as analyze does), "
+      "for recordings with the athlete in the picture from the start");
+  app->add_option("--athlete-height", flags->athlete_height,
+                  "Standing height, metres (default: measured)")
       ->check(CLI::Range(0.5, 2.5));
-  app->add_option("--athlete-mass", flags->athlete_mass, "Body mass, kg (default: from height and sex)")
+  app->add_option("--athlete-mass", flags->athlete_mass,
+                  "Body mass, kg (default: from height and sex)")
       ->check(CLI::Range(10.0, 250.0));
   app->add_option("--sex", flags->sex, "female or male (anthropometric tables; default female)");
-  app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 256));
+  app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(0, 256));
   app->add_option("--particles", flags->particles, "Particles per hypothesis (default 120)")
       ->check(CLI::Range(8, 100000));
   app->add_option("--seed", flags->seed, "Random seed of the particle filter");
   app->add_option("--athlete-name", flags->athlete_name, "The athlete's name (history)");
-  app->add_option("--db", flags->db,
-                  "History database (default $TAKEOFF_HISTORY_DB or ~/.local/share/takeoff/history.db)");
+  app->add_option(
+      "--db", flags->db,
+      "History database (default $TAKEOFF_HISTORY_DB or ~/.local/share/takeoff/history.db)");
   app->add_flag("--no-history", flags->no_history, "Do not log the jumps to the history");
   return {app, [flags, &global] { return RunLiveCommand(*flags, global); }};
 }

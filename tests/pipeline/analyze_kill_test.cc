@@ -40,8 +40,9 @@ bool KillAnalyzeWhen(const std::string& clip, const std::string& out, const std:
     const std::string video = clip + "/clip.mp4", camera = clip + "/camera.json";
     freopen("/dev/null", "w", stdout);
     freopen("/dev/null", "w", stderr);
-    execl(TAKEOFF_BINARY, TAKEOFF_BINARY, "-q", "analyze", video.c_str(), "--camera", camera.c_str(), "--out",
-          out.c_str(), "--db", db.c_str(), "--athlete-name", "Ann", static_cast<char*>(nullptr));
+    execl(TAKEOFF_BINARY, TAKEOFF_BINARY, "-q", "analyze", video.c_str(), "--camera",
+          camera.c_str(), "--out", out.c_str(), "--db", db.c_str(), "--athlete-name", "Ann",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   int status = 0;
@@ -79,12 +80,14 @@ void ExpectNoHalfWrittenAnalysis(const std::string& dir) {
 TEST(AnalyzeCommand, KillMidRunLeavesDatabaseAndEarlierOutputsIntact) {
   TempDir dir;
   const std::string clip = dir.File("clip");
-  ASSERT_EQ(RunTakeoff(dir, "-q synth --skill tuck_jump --seed 4 --no-masks --out " + Quote(clip)).exit_code, 0);
+  ASSERT_EQ(RunTakeoff(dir, "-q synth --skill tuck_jump --seed 4 --no-masks --out " + Quote(clip))
+                .exit_code,
+            0);
   const std::string db = dir.File("history.db");
   const std::string earlier = dir.File("earlier");
-  const ProgramRun first = RunTakeoff(dir, "-q analyze " + Quote(clip + "/clip.mp4") + " --camera " +
-                                               Quote(clip + "/camera.json") + " --out " + Quote(earlier) +
-                                               " --db " + Quote(db) + " --athlete-name Ann");
+  const ProgramRun first = RunTakeoff(
+      dir, "-q analyze " + Quote(clip + "/clip.mp4") + " --camera " + Quote(clip + "/camera.json") +
+               " --out " + Quote(earlier) + " --db " + Quote(db) + " --athlete-name Ann");
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const std::string analysis = Slurp(earlier + "/analysis.json");
   const std::string report = Slurp(earlier + "/report.html");
@@ -117,17 +120,18 @@ TEST(AnalyzeCommand, KillMidRunLeavesDatabaseAndEarlierOutputsIntact) {
 
   // 2. While it writes the overlay: the new analysis.json is committed, whole.
   const std::string writing = dir.File("killed-writing");
-  ASSERT_TRUE(KillAnalyzeWhen(clip, writing, db, [&] { return HasEntryStartingWith(writing, ".overlay.mp4.tmp-"); }))
-      << "analyze ended before it began writing the overlay";
+  ASSERT_TRUE(KillAnalyzeWhen(clip, writing, db, [&] {
+    return HasEntryStartingWith(writing, ".overlay.mp4.tmp-");
+  })) << "analyze ended before it began writing the overlay";
   ExpectNoHalfWrittenAnalysis(writing);
   EXPECT_FALSE(std::filesystem::exists(writing + "/overlay.mp4"));
   EXPECT_FALSE(std::filesystem::exists(writing + "/report.html"));
   expect_intact("killed while writing the overlay");
 
   // And the database takes the next analysis.
-  const ProgramRun next = RunTakeoff(dir, "-q analyze " + Quote(clip + "/clip.mp4") + " --camera " +
-                                              Quote(clip + "/camera.json") + " --out " + Quote(writing) +
-                                              " --db " + Quote(db) + " --athlete-name Ann");
+  const ProgramRun next = RunTakeoff(
+      dir, "-q analyze " + Quote(clip + "/clip.mp4") + " --camera " + Quote(clip + "/camera.json") +
+               " --out " + Quote(writing) + " --db " + Quote(db) + " --athlete-name Ann");
   ASSERT_EQ(next.exit_code, 0) << next.err;
   EXPECT_EQ(report::HistoryDb(db).Sessions(std::nullopt).size(), 2u);
 }

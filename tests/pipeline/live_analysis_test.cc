@@ -34,8 +34,10 @@ TEST(LatencyHistogram, QuantilesWithinHalfAPercentOfTheExactOnes) {
     }
     const LatencyStats stats = histogram.Stats();
     ASSERT_EQ(stats.count, n);
-    EXPECT_NEAR(stats.median_ms, 1e3 * ExactQuantile(values, 0.5), 1e3 * 0.006 * ExactQuantile(values, 0.5));
-    EXPECT_NEAR(stats.p95_ms, 1e3 * ExactQuantile(values, 0.95), 1e3 * 0.006 * ExactQuantile(values, 0.95));
+    EXPECT_NEAR(stats.median_ms, 1e3 * ExactQuantile(values, 0.5),
+                1e3 * 0.006 * ExactQuantile(values, 0.5));
+    EXPECT_NEAR(stats.p95_ms, 1e3 * ExactQuantile(values, 0.95),
+                1e3 * 0.006 * ExactQuantile(values, 0.95));
     EXPECT_DOUBLE_EQ(stats.max_ms, 1e3 * *std::max_element(values.begin(), values.end()));
     EXPECT_LE(stats.median_ms, stats.p95_ms);
     EXPECT_LE(stats.p95_ms, stats.max_ms);

@@ -15,12 +15,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <regex>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "takeoff/io/analysis_file.h"
 #include "takeoff/io/video_source.h"
@@ -52,8 +51,9 @@ LiveClip MakeLiveClip(const TempDir& dir, const std::string& skill, int seed, in
   LiveClip live;
   live.clip = dir.File("clip");
   live.empty_frames = empty_frames;
-  const ProgramRun synth = RunTakeoff(dir, "-q synth --skill " + skill + " --seed " + std::to_string(seed) +
-                                               " --no-masks --out " + Quote(live.clip));
+  const ProgramRun synth =
+      RunTakeoff(dir, "-q synth --skill " + skill + " --seed " + std::to_string(seed) +
+                          " --no-masks --out " + Quote(live.clip));
   EXPECT_EQ(synth.exit_code, 0) << synth.err;
   live.truth = io::ReadAnalysisFile(live.clip + "/truth.json");
   // The empty scene: the background learned from the whole clip (what
@@ -101,9 +101,11 @@ struct Announced {
 };
 std::vector<Announced> AnnouncedJumps(const std::string& out) {
   std::vector<Announced> jumps;
-  const std::regex line(R"(jump (\d+): [a-z_]+, height (-?[0-9.]+) m, take-off (-?[0-9]+)\S*, .*frame (\d+)\))");
+  const std::regex line(
+      R"(jump (\d+): [a-z_]+, height (-?[0-9.]+) m, take-off (-?[0-9]+)\S*, .*frame (\d+)\))");
   for (std::sregex_iterator it(out.begin(), out.end(), line), end; it != end; ++it) {
-    jumps.push_back({std::stoi((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), std::stoll((*it)[4])});
+    jumps.push_back(
+        {std::stoi((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), std::stoll((*it)[4])});
   }
   return jumps;
 }
@@ -118,7 +120,9 @@ bool LatencyOf(const std::string& out, double* median_ms, double* p95_ms) {
   return true;
 }
 
-int64_t FramesOf(const std::string& video) { return io::OpenVideo(video)->properties().frame_count; }
+int64_t FramesOf(const std::string& video) {
+  return io::OpenVideo(video)->properties().frame_count;
+}
 
 // The live path apart from the tracker: the truth poses stand in for it, so
 // the jump announced from the window must be the truth's jump, and what is
@@ -126,13 +130,17 @@ int64_t FramesOf(const std::string& video) { return io::OpenVideo(video)->proper
 TEST(LiveCommand, AnnouncesAndLogsTheJumpOfGivenPoses) {
   TempDir dir;
   const std::string clip = dir.File("clip");
-  ASSERT_EQ(RunTakeoff(dir, "-q synth --skill straight_jump --seed 77 --no-masks --out " + Quote(clip)).exit_code, 0);
+  ASSERT_EQ(
+      RunTakeoff(dir, "-q synth --skill straight_jump --seed 77 --no-masks --out " + Quote(clip))
+          .exit_code,
+      0);
   const io::AnalysisFile truth = io::ReadAnalysisFile(clip + "/truth.json");
   ASSERT_EQ(truth.jumps.size(), 1u);
   const std::string db = dir.File("history.db");
   const ProgramRun run =
-      RunTakeoff(dir, "live --video " + Quote(clip + "/clip.mp4") + " --poses " + Quote(clip + "/truth.json") +
-                          " --no-window --db " + Quote(db) + " --athlete-name Ann --out " + Quote(dir.File("out")));
+      RunTakeoff(dir, "live --video " + Quote(clip + "/clip.mp4") + " --poses " +
+                          Quote(clip + "/truth.json") + " --no-window --db " + Quote(db) +
+                          " --athlete-name Ann --out " + Quote(dir.File("out")));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::vector<Announced> jumps = AnnouncedJumps(run.out);
   ASSERT_EQ(jumps.size(), 1u) << run.out;
@@ -164,18 +172,21 @@ TEST(LiveCommand, TracksAClipHeadlessAfterLearningTheEmptyScene) {
   TempDir dir;
   const LiveClip live = MakeLiveClip(dir, "straight_jump", 1, 30);
   const std::string db = dir.File("history.db");
-  const ProgramRun run = RunTakeoff(dir, "live --video " + Quote(live.frames) + " --no-window --camera-file " +
-                                             Quote(live.clip + "/camera.json") + " --db " + Quote(db) +
-                                             " --athlete-name Ann --out " + Quote(dir.File("out")));
+  const ProgramRun run =
+      RunTakeoff(dir, "live --video " + Quote(live.frames) + " --no-window --camera-file " +
+                          Quote(live.clip + "/camera.json") + " --db " + Quote(db) +
+                          " --athlete-name Ann --out " + Quote(dir.File("out")));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const int64_t frames = static_cast<int64_t>(live.truth.frames.size()) + live.empty_frames;
   // "N frames (30 learning the scene), T tracked, L lost, J jump(s)"
-  const std::regex summary(R"((\d+) frames \((\d+) learning the scene\), (\d+) tracked, (\d+) lost)");
+  const std::regex summary(
+      R"((\d+) frames \((\d+) learning the scene\), (\d+) tracked, (\d+) lost)");
   std::smatch match;
   ASSERT_TRUE(std::regex_search(run.err, match, summary)) << run.err;
   EXPECT_EQ(std::stoll(match[1]), frames);
   EXPECT_EQ(std::stoll(match[2]), live.empty_frames);
-  EXPECT_GE(std::stoll(match[3]), static_cast<long long>(0.9 * static_cast<double>(live.truth.frames.size())))
+  EXPECT_GE(std::stoll(match[3]),
+            static_cast<long long>(0.9 * static_cast<double>(live.truth.frames.size())))
       << run.err;
   const std::vector<Announced> jumps = AnnouncedJumps(run.out);
   for (const Announced& jump : jumps) EXPECT_GE(jump.takeoff_frame, live.empty_frames) << run.out;
@@ -224,8 +235,9 @@ class VirtualDisplay {
 
 // RunTakeoff with DISPLAY set to `display` (and no Wayland display).
 ProgramRun RunWithDisplay(const TempDir& dir, const std::string& display, const std::string& args) {
-  const std::string command = "env -u WAYLAND_DISPLAY DISPLAY=" + display + " '" + TAKEOFF_BINARY + "' " + args +
-                              " >'" + dir.File("stdout") + "' 2>'" + dir.File("stderr") + "' </dev/null";
+  const std::string command = "env -u WAYLAND_DISPLAY DISPLAY=" + display + " '" + TAKEOFF_BINARY +
+                              "' " + args + " >'" + dir.File("stdout") + "' 2>'" +
+                              dir.File("stderr") + "' </dev/null";
   const int status = std::system(command.c_str());
   ProgramRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -240,19 +252,23 @@ ProgramRun RunWithDisplay(const TempDir& dir, const std::string& display, const 
 TEST(LiveCommand, ShowsAWindowWhenThereIsADisplayAndRunsHeadlessWhenNot) {
   TempDir dir;
   const std::string clip = dir.File("clip");
-  ASSERT_EQ(RunTakeoff(dir, "-q synth --skill tuck_jump --seed 4 --no-masks --out " + Quote(clip)).exit_code, 0);
-  const std::string args = "live --video " + Quote(clip + "/clip.mp4") + " --poses " + Quote(clip + "/truth.json") +
-                           " --realtime --no-history";
+  ASSERT_EQ(RunTakeoff(dir, "-q synth --skill tuck_jump --seed 4 --no-masks --out " + Quote(clip))
+                .exit_code,
+            0);
+  const std::string args = "live --video " + Quote(clip + "/clip.mp4") + " --poses " +
+                           Quote(clip + "/truth.json") + " --realtime --no-history";
   const ProgramRun unreachable = RunWithDisplay(dir, ":999", args);
   EXPECT_EQ(unreachable.exit_code, 0) << unreachable.err;
-  EXPECT_NE(unreachable.err.find("no display; running without a window"), std::string::npos) << unreachable.err;
+  EXPECT_NE(unreachable.err.find("no display; running without a window"), std::string::npos)
+      << unreachable.err;
   EXPECT_NE(unreachable.out.find("jump 1: tuck_jump"), std::string::npos) << unreachable.out;
 
   const VirtualDisplay display;
   if (display.name().empty()) GTEST_SKIP() << "no Xvfb (Debian's xvfb) to give a display";
   const auto start = std::chrono::steady_clock::now();
   const ProgramRun shown = RunWithDisplay(dir, display.name(), args);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(shown.exit_code, 0) << shown.err;
   EXPECT_EQ(shown.err.find("without a window"), std::string::npos) << shown.err;
   EXPECT_NE(shown.out.find("jump 1: tuck_jump"), std::string::npos) << shown.out;
@@ -272,8 +288,8 @@ TEST(LiveCommand, AMissingCameraIsOneLineAndBadInput) {
 
 TEST(LiveCommand, AMissingVideoIsOneLineAndBadInput) {
   TempDir dir;
-  const ProgramRun run =
-      RunTakeoff(dir, "live --video " + Quote(dir.File("none.mp4")) + " --no-window --db " + Quote(dir.File("h.db")));
+  const ProgramRun run = RunTakeoff(dir, "live --video " + Quote(dir.File("none.mp4")) +
+                                             " --no-window --db " + Quote(dir.File("h.db")));
   EXPECT_EQ(run.exit_code, 3) << run.err;
   EXPECT_EQ(Lines(run.err), 1) << run.err;
   EXPECT_NE(run.err.find("none.mp4"), std::string::npos) << run.err;
@@ -281,9 +297,10 @@ TEST(LiveCommand, AMissingVideoIsOneLineAndBadInput) {
 
 TEST(LiveCommand, BadFlagsAreUsageErrors) {
   TempDir dir;
-  for (const char* flags : {"", "--camera 0 --video x.mp4", "--video x.mp4 --learn-s 0", "--video x.mp4 --sex robot",
-                            "--video x.mp4 --particles 2", "--camera -1", "--video x.mp4 --bogus",
-                            "--camera 0 --learn-whole-video"}) {
+  for (const char* flags :
+       {"", "--camera 0 --video x.mp4", "--video x.mp4 --learn-s 0", "--video x.mp4 --sex robot",
+        "--video x.mp4 --particles 2", "--camera -1", "--video x.mp4 --bogus",
+        "--camera 0 --learn-whole-video"}) {
     const ProgramRun run = RunTakeoff(dir, "live --no-window --no-history " + std::string(flags));
     EXPECT_EQ(run.exit_code, 2) << flags << ": " << run.err;
     EXPECT_EQ(Lines(run.err), 1) << flags << ": " << run.err;

@@ -6,10 +6,9 @@
 #include <deque>
 #include <filesystem>
 #include <memory>
+#include <opencv2/imgproc.hpp>
 #include <thread>
 #include <vector>
-
-#include <opencv2/imgproc.hpp>
 
 #include "takeoff/body/mass_model.h"
 #include "takeoff/core/error.h"
@@ -28,15 +27,21 @@ vision::EvidenceOptions LiveEvidenceOptions() {
 }
 
 void LiveAnalysisOptions::Check() const {
-  if (stature_m) CheckOption(*stature_m >= 0.5 && *stature_m <= 2.5, "athlete-height", *stature_m, "must be in [0.5, 2.5] m");
-  if (mass_kg) CheckOption(*mass_kg >= 10 && *mass_kg <= 250, "athlete-mass", *mass_kg, "must be in [10, 250] kg");
-  CheckOption(std::isfinite(learn_s) && learn_s > 0 && learn_s <= 60, "learn_s", learn_s, "0 < learn_s <= 60");
+  if (stature_m)
+    CheckOption(*stature_m >= 0.5 && *stature_m <= 2.5, "athlete-height", *stature_m,
+                "must be in [0.5, 2.5] m");
+  if (mass_kg)
+    CheckOption(*mass_kg >= 10 && *mass_kg <= 250, "athlete-mass", *mass_kg,
+                "must be in [10, 250] kg");
+  CheckOption(std::isfinite(learn_s) && learn_s > 0 && learn_s <= 60, "learn_s", learn_s,
+              "0 < learn_s <= 60");
   CheckOption(std::isfinite(window_s) && window_s >= 2 && window_s <= 600, "window_s", window_s,
               "2 <= window_s <= 600");
-  CheckOption(std::isfinite(analysis_every_s) && analysis_every_s > 0 && analysis_every_s <= window_s / 2,
-              "analysis_every_s", analysis_every_s, "0 < analysis_every_s <= window_s / 2");
-  CheckOption(std::isfinite(settle_s) && settle_s >= 0 && settle_s <= window_s / 2, "settle_s", settle_s,
-              "0 <= settle_s <= window_s / 2");
+  CheckOption(
+      std::isfinite(analysis_every_s) && analysis_every_s > 0 && analysis_every_s <= window_s / 2,
+      "analysis_every_s", analysis_every_s, "0 < analysis_every_s <= window_s / 2");
+  CheckOption(std::isfinite(settle_s) && settle_s >= 0 && settle_s <= window_s / 2, "settle_s",
+              settle_s, "0 <= settle_s <= window_s / 2");
   background.Check();
   evidence.Check();
   tracker.Check();
@@ -50,7 +55,7 @@ void LiveAnalysisOptions::Check() const {
 
 namespace {
 
-constexpr double kHistogramLowS = 1e-5;  // lower edge of bin 0
+constexpr double kHistogramLowS = 1e-5;   // lower edge of bin 0
 constexpr double kHistogramRatio = 1.01;  // bin width ratio
 
 }  // namespace
@@ -114,14 +119,15 @@ struct Setup {
 std::optional<Setup> SetupFrom(const vision::Evidence& evidence, const LiveAnalysisOptions& options,
                                int width, int height) {
   const vision::FrameStatus& status = evidence.status;
-  if (status.no_person || status.cut_by_border || status.athlete_box.height < options.tracker.min_height_px) {
+  if (status.no_person || status.cut_by_border ||
+      status.athlete_box.height < options.tracker.min_height_px) {
     return std::nullopt;
   }
   Setup setup;
   setup.athlete = Athlete::Default(options.sex);
   if (options.mass_kg) setup.athlete.mass = *options.mass_kg;
-  const CameraIntrinsics intrinsics =
-      options.camera ? track::IntrinsicsOf(*options.camera) : track::DefaultIntrinsics(width, height);
+  const CameraIntrinsics intrinsics = options.camera ? track::IntrinsicsOf(*options.camera)
+                                                     : track::DefaultIntrinsics(width, height);
   if (options.camera && options.camera->pose) {
     setup.camera = Camera(intrinsics, track::PoseOf(*options.camera));
     if (options.stature_m) {
@@ -132,7 +138,8 @@ std::optional<Setup> SetupFrom(const vision::Evidence& evidence, const LiveAnaly
     }
   } else {
     if (options.stature_m) setup.athlete.stature = *options.stature_m;
-    const auto pose = track::CameraPoseFromBox(intrinsics, status.athlete_box, setup.athlete.stature);
+    const auto pose =
+        track::CameraPoseFromBox(intrinsics, status.athlete_box, setup.athlete.stature);
     if (!pose) return std::nullopt;
     setup.camera = Camera(intrinsics, *pose);
     setup.camera_estimated = true;
@@ -141,8 +148,8 @@ std::optional<Setup> SetupFrom(const vision::Evidence& evidence, const LiveAnaly
     const Athlete reference = Athlete::Default(options.sex);
     setup.athlete.mass = reference.mass * std::pow(setup.athlete.stature / reference.stature, 2);
   }
-  setup.camera_file = track::CameraFileOf(setup.camera.intrinsics(),
-                                          CameraPoseFromWorldFromCamera(setup.camera.world_from_camera()));
+  setup.camera_file = track::CameraFileOf(
+      setup.camera.intrinsics(), CameraPoseFromWorldFromCamera(setup.camera.world_from_camera()));
   return setup;
 }
 
@@ -156,7 +163,8 @@ struct HeldFrame {
 // One live session; RunLive's state.
 class LiveSession {
  public:
-  LiveSession(const std::string& spec, const LiveAnalysisOptions& options, const LiveCallbacks& callbacks)
+  LiveSession(const std::string& spec, const LiveAnalysisOptions& options,
+              const LiveCallbacks& callbacks)
       : spec_(spec), options_(options), callbacks_(callbacks) {}
 
   LiveSummary Run();
@@ -203,8 +211,8 @@ class LiveSession {
   size_t window_frames_ = 0;
   int64_t analysis_every_ = 1;
   int64_t settle_frames_ = 0;
-  int64_t last_analysed_ = -1;       // newest final frame at the last analysis
-  int64_t last_landing_ = -1;        // stream frame of the last announced landing
+  int64_t last_analysed_ = -1;               // newest final frame at the last analysis
+  int64_t last_landing_ = -1;                // stream frame of the last announced landing
   std::optional<io::JumpRecord> last_jump_;  // shown in the overlay until the next one
   bool stop_ = false;
 
@@ -226,13 +234,15 @@ void LiveSession::StartTracker() {
   track::BodySolids solids = track::MakeBodySolids(*skeleton_, DefaultSegmentShapes(*skeleton_));
   track::FrameTarget target;
   target.Prepare(evidence_, options_.tracker.scoring.cover_samples);
-  const double radius_scale = track::FitRadiusScale(*skeleton_, solids, setup_->camera, options_.tracker.scoring,
-                                                    target, evidence_.status.athlete_box,
-                                                    {0.9, 1.0, 1.1, 1.2, 1.35}, 4, options_.tracker.start_fit);
+  const double radius_scale = track::FitRadiusScale(
+      *skeleton_, solids, setup_->camera, options_.tracker.scoring, target,
+      evidence_.status.athlete_box, {0.9, 1.0, 1.1, 1.2, 1.35}, 4, options_.tracker.start_fit);
   track::ScaleRadii(radius_scale, &solids);
-  scorer_ = std::make_unique<track::PoseScorer>(*skeleton_, solids, setup_->camera, options_.tracker.scoring);
+  scorer_ = std::make_unique<track::PoseScorer>(*skeleton_, solids, setup_->camera,
+                                                options_.tracker.scoring);
   tracker_ = std::make_unique<track::Tracker>(*scorer_, fps_, options_.tracker);
-  renderer_ = std::make_unique<report::OverlayRenderer>(setup_->camera, width_, height_, fps_, options_.overlay);
+  renderer_ = std::make_unique<report::OverlayRenderer>(setup_->camera, width_, height_, fps_,
+                                                        options_.overlay);
 }
 
 void LiveSession::UsePosesFile() {
@@ -246,16 +256,20 @@ void LiveSession::UsePosesFile() {
   setup.athlete.mass = file.athlete.mass_kg;
   setup_ = setup;
   for (const io::FrameRecord& r : file.frames) {
-    if (r.frame < 0 || r.frame > 10'000'000) throw InputError("the poses file has frame " + std::to_string(r.frame));
-    if (static_cast<size_t>(r.frame) >= given_.size()) given_.resize(static_cast<size_t>(r.frame) + 1, nullptr);
+    if (r.frame < 0 || r.frame > 10'000'000)
+      throw InputError("the poses file has frame " + std::to_string(r.frame));
+    if (static_cast<size_t>(r.frame) >= given_.size())
+      given_.resize(static_cast<size_t>(r.frame) + 1, nullptr);
     given_[static_cast<size_t>(r.frame)] = &r;
   }
-  renderer_ = std::make_unique<report::OverlayRenderer>(setup_->camera, width_, height_, fps_, options_.overlay);
+  renderer_ = std::make_unique<report::OverlayRenderer>(setup_->camera, width_, height_, fps_,
+                                                        options_.overlay);
 }
 
 void LiveSession::ShowGivenPose(int64_t frame) {
   io::FrameRecord r;
-  if (frame < static_cast<int64_t>(given_.size()) && given_[static_cast<size_t>(frame)] != nullptr) {
+  if (frame < static_cast<int64_t>(given_.size()) &&
+      given_[static_cast<size_t>(frame)] != nullptr) {
     r = *given_[static_cast<size_t>(frame)];
   } else {
     r.status = io::FrameStatus::kLost;  // the file has no pose for it
@@ -273,16 +287,18 @@ void LiveSession::ShowGivenPose(int64_t frame) {
 void LiveSession::Show(const io::FrameRecord& record, const char* caption) {
   HeldFrame& held = Held(record.frame);
   if (held.frame != record.frame) {
-    throw LogicError("live: frame " + std::to_string(record.frame) + " is no longer held (ring of " +
-                     std::to_string(held_.size()) + " frames too short for the tracker's delay)");
+    throw LogicError("live: frame " + std::to_string(record.frame) +
+                     " is no longer held (ring of " + std::to_string(held_.size()) +
+                     " frames too short for the tracker's delay)");
   }
   const io::JumpRecord* jump = last_jump_ ? &*last_jump_ : nullptr;
   renderer_->Draw(record.frame, held.image, &record, jump, summary_.num_jumps, &overlay_);
   if (caption != nullptr) {
     const double size = overlay_.rows / 480.0;
-    cv::putText(overlay_, caption, cv::Point(static_cast<int>(12 * size), overlay_.rows - static_cast<int>(14 * size)),
-                cv::FONT_HERSHEY_SIMPLEX, 0.6 * size, cv::Scalar(0, 220, 255), std::max(1, static_cast<int>(std::lround(1.5 * size))),
-                cv::LINE_AA);
+    cv::putText(overlay_, caption,
+                cv::Point(static_cast<int>(12 * size), overlay_.rows - static_cast<int>(14 * size)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.6 * size, cv::Scalar(0, 220, 255),
+                std::max(1, static_cast<int>(std::lround(1.5 * size))), cv::LINE_AA);
   }
   if (callbacks_.show && !callbacks_.show(record.frame, overlay_)) stop_ = true;
   latency_.Add(Seconds(Clock::now() - held.captured));
@@ -299,8 +315,9 @@ void LiveSession::Emit() {
     if (t.pose) track::FillPoseFields(*skeleton_, *masses_, setup_->camera, *t.pose, &r);
     summary_.tracked_frames += r.status == io::FrameStatus::kTracked;
     summary_.lost_frames += r.status == io::FrameStatus::kLost;
-    Show(r, tracker_ ? nullptr : (r.status == io::FrameStatus::kLost ? "no athlete in the picture"
-                                                                    : "looking for the athlete"));
+    Show(r, tracker_ ? nullptr
+                     : (r.status == io::FrameStatus::kLost ? "no athlete in the picture"
+                                                           : "looking for the athlete"));
     window_.push_back(std::move(r));
     while (window_.size() > window_frames_) window_.pop_front();
   }
@@ -338,8 +355,8 @@ void LiveSession::AnalyseWindow(bool final) {
   const int64_t margin = first == 0 ? 0 : static_cast<int64_t>(std::lround(fps_));
   const double shift_s = first / fps_;
   for (const io::JumpRecord& jump : analysis.analysis.jumps) {
-    if (jump.takeoff_frame + first <= last_landing_) continue;           // announced already
-    if (jump.takeoff_frame < margin) continue;                           // cut by the window
+    if (jump.takeoff_frame + first <= last_landing_) continue;  // announced already
+    if (jump.takeoff_frame < margin) continue;                  // cut by the window
     if (!final && jump.landing_frame + settle_frames_ > newest - first) continue;  // not settled
     LiveJump live;
     live.number = ++summary_.num_jumps;
@@ -388,16 +405,19 @@ LiveSummary LiveSession::Run() {
     extractor_ = std::make_unique<vision::EvidenceExtractor>(learner.Learn(), options_.evidence);
   } else if (!options_.background_path.empty()) {
     extractor_ = std::make_unique<vision::EvidenceExtractor>(
-        vision::LoadBackgroundImage(options_.background_path, cv::Size(width_, height_)), options_.evidence);
+        vision::LoadBackgroundImage(options_.background_path, cv::Size(width_, height_)),
+        options_.evidence);
   } else {
     learner_ = std::make_unique<vision::BackgroundLearner>(options_.background);
     learn_frames_ = std::max<int64_t>(3, std::lround(options_.learn_s * fps_));
   }
   // Until the camera is known, frames are drawn through a stand-in one (they carry no pose).
   renderer_ = std::make_unique<report::OverlayRenderer>(
-      Camera(track::DefaultIntrinsics(width_, height_), CameraPose{}), width_, height_, fps_, options_.overlay);
+      Camera(track::DefaultIntrinsics(width_, height_), CameraPose{}), width_, height_, fps_,
+      options_.overlay);
   const int decision_frames = static_cast<int>(std::lround(options_.tracker.decision_s * fps_));
-  held_.resize(static_cast<size_t>(decision_frames + options_.tracker.filter.lag + options_.tracker.lost_after + 16));
+  held_.resize(static_cast<size_t>(decision_frames + options_.tracker.filter.lag +
+                                   options_.tracker.lost_after + 16));
   window_frames_ = static_cast<size_t>(std::lround(options_.window_s * fps_));
   analysis_every_ = std::max<int64_t>(1, std::lround(options_.analysis_every_s * fps_));
   settle_frames_ = std::lround(options_.settle_s * fps_);
@@ -453,7 +473,8 @@ LiveSummary LiveSession::Run() {
       } else {
         track::TrackedFrame t;
         t.frame = stamp.index;
-        t.status = evidence_.status.no_person ? io::FrameStatus::kLost : io::FrameStatus::kInitialising;
+        t.status =
+            evidence_.status.no_person ? io::FrameStatus::kLost : io::FrameStatus::kInitialising;
         finished_.push_back(t);
       }
       Emit();
@@ -475,21 +496,24 @@ LiveSummary LiveSession::Run() {
   summary_.stream_status = source_->StatusMessage();
   summary_.elapsed_s = Seconds(Clock::now() - start);
   char line[320];
-  std::snprintf(line, sizeof(line),
-                "%lld frames (%lld learning the scene), %lld tracked, %lld lost, %d jump(s); %.1f frames/s%s%s%s",
-                static_cast<long long>(summary_.frames), static_cast<long long>(summary_.learning_frames),
-                static_cast<long long>(summary_.tracked_frames), static_cast<long long>(summary_.lost_frames),
-                summary_.num_jumps, summary_.frames / std::max(summary_.elapsed_s, 1e-9),
-                summary_.camera_estimated ? "; camera pose estimated" : "",
-                summary_.stature_measured ? "; stature measured" : "",
-                !setup_ ? "; no athlete found (was the scene empty while it was learned?)" : "");
+  std::snprintf(
+      line, sizeof(line),
+      "%lld frames (%lld learning the scene), %lld tracked, %lld lost, %d jump(s); %.1f "
+      "frames/s%s%s%s",
+      static_cast<long long>(summary_.frames), static_cast<long long>(summary_.learning_frames),
+      static_cast<long long>(summary_.tracked_frames), static_cast<long long>(summary_.lost_frames),
+      summary_.num_jumps, summary_.frames / std::max(summary_.elapsed_s, 1e-9),
+      summary_.camera_estimated ? "; camera pose estimated" : "",
+      summary_.stature_measured ? "; stature measured" : "",
+      !setup_ ? "; no athlete found (was the scene empty while it was learned?)" : "");
   summary_.message = line;
   return summary_;
 }
 
 }  // namespace
 
-LiveSummary RunLive(const std::string& spec, const LiveAnalysisOptions& options, const LiveCallbacks& callbacks) {
+LiveSummary RunLive(const std::string& spec, const LiveAnalysisOptions& options,
+                    const LiveCallbacks& callbacks) {
   LiveSession session(spec, options, callbacks);
   return session.Run();
 }

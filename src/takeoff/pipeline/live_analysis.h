@@ -30,10 +30,9 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
-
-#include <opencv2/core.hpp>
 
 #include "takeoff/body/anthropometry.h"
 #include "takeoff/io/analysis_file.h"
@@ -65,15 +64,15 @@ struct LiveAnalysisOptions {
   // measure the rest of the live path (window analysis, announcing,
   // logging, drawing) apart from the tracker. Not owned; null = track.
   const io::AnalysisFile* poses = nullptr;
-  double learn_s = 1.0;         // seconds at the start learned as the empty scene, > 0
+  double learn_s = 1.0;  // seconds at the start learned as the empty scene, > 0
   // Replays only: learn the background from the whole file first (one pass,
   // as `takeoff analyze` does) instead of from its first seconds, for
   // recordings in which the athlete is in the picture from the start.
   bool learn_whole_video = false;
-  bool realtime = false;        // replay a file at its own frame rate (a camera paces itself)
-  double window_s = 10.0;       // recent final frames the jump analysis sees, seconds, >= 2
+  bool realtime = false;           // replay a file at its own frame rate (a camera paces itself)
+  double window_s = 10.0;          // recent final frames the jump analysis sees, seconds, >= 2
   double analysis_every_s = 0.25;  // how often the window is analysed, seconds, > 0
-  double settle_s = 0.5;        // a jump is announced this long after its landing, seconds, >= 0
+  double settle_s = 0.5;           // a jump is announced this long after its landing, seconds, >= 0
   vision::BackgroundLearnerOptions background;
   vision::EvidenceOptions evidence = LiveEvidenceOptions();
   track::TrackerOptions tracker;
@@ -85,8 +84,8 @@ struct LiveAnalysisOptions {
 
 // One announced jump.
 struct LiveJump {
-  int number = 0;           // 1-based, in the order announced
-  io::JumpRecord jump;      // frames and times of the stream (frame 0 = the first frame read)
+  int number = 0;       // 1-based, in the order announced
+  io::JumpRecord jump;  // frames and times of the stream (frame 0 = the first frame read)
   // The analysed window as a takeoff-analysis file holding this jump only:
   // frames renumbered from 0 = stream frame `first_frame`, ready for
   // report::HistoryDb::LogAnalysis.
@@ -141,19 +140,20 @@ struct LiveSummary {
   int64_t learning_frames = 0;  // of those, learned as the empty scene
   int64_t tracked_frames = 0;
   int64_t lost_frames = 0;
-  int64_t shown_frames = 0;     // overlays handed to show (every frame read, unless stopped early)
-  int64_t late_frames = 0;      // realtime: frames read more than half a frame after their scheduled time
+  int64_t shown_frames = 0;  // overlays handed to show (every frame read, unless stopped early)
+  int64_t late_frames =
+      0;  // realtime: frames read more than half a frame after their scheduled time
   int num_jumps = 0;
   bool camera_estimated = false;
   bool stature_measured = false;
-  bool stopped = false;          // ended by show or stop, not by the stream
-  LatencyStats latency;          // frame captured -> overlay shown (includes the tracker's lag)
-  LatencyStats processing;       // work per frame read (evidence, tracking, drawing, analysis)
-  int tracker_lag_frames = 0;    // the smoothing lag every tracked frame waits
-  double fps = 0.0;              // the stream's frame rate
+  bool stopped = false;        // ended by show or stop, not by the stream
+  LatencyStats latency;        // frame captured -> overlay shown (includes the tracker's lag)
+  LatencyStats processing;     // work per frame read (evidence, tracking, drawing, analysis)
+  int tracker_lag_frames = 0;  // the smoothing lag every tracked frame waits
+  double fps = 0.0;            // the stream's frame rate
   double elapsed_s = 0.0;
-  std::string stream_status;     // the source's StatusMessage()
-  std::string message;           // one line
+  std::string stream_status;  // the source's StatusMessage()
+  std::string message;        // one line
 };
 
 // Runs a live session on `spec` (an io::OpenVideo spec: "camera:N", a file,
