@@ -349,7 +349,7 @@ void PoseScorer::CueResiduals(const SegmentPoses& world_from_segment, const Keyp
                               double* residuals) const {
   std::fill(residuals, residuals + kNumCueJoints, 0.0);
   if (keypoints == nullptr || options_.cue_weight <= 0) return;
-  const float sigma = std::max(options_.cue_sigma_px, 0.5f * keypoints->cell_px);
+  const float sigma = std::max(options_.cue_sigma_px, keypoints->cell_px);
   std::array<std::optional<Eigen::Vector2d>, kNumCueJoints> pixels;
   for (int j = 0; j < kNumCueJoints; ++j) {
     if (keypoints->count[j] == 0) continue;

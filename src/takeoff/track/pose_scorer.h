@@ -59,7 +59,7 @@ struct ScoringOptions {
   double min_head_height_m = 0.3; // head centre below this height is penalised, metres, >= 0
   float shutter = 0.5f;           // exposure as a fraction of the frame time, for the smear, [0, 1]
   float cue_weight = 30.0f;       // weight of one detected joint at full score, >= 0
-  float cue_sigma_px = 2.5f;      // detector precision, pixels (at least half a heatmap cell), > 0
+  float cue_sigma_px = 4.0f;      // detector precision, pixels (at least one heatmap cell), > 0
   float cue_clamp = 3.0f;         // beyond this many sigma a joint's cost grows only logarithmically, > 0
   float cue_min_score = 0.2f;     // joints the detector scores below this are ignored, [0, 1]
   float cue_swap_penalty = 2.0f;  // cost of a limb whose detected sides are swapped, sigma^2 units, >= 0
