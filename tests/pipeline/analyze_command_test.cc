@@ -70,12 +70,11 @@ TEST(AnalyzeCommand, TracksAStraightJump) {
   EXPECT_EQ(result.frames.size(), truth.frames.size());
   const Accuracy accuracy = Compare(truth, result);
   EXPECT_GE(accuracy.fraction_tracked, 0.98);
-  // The start (standing, the first 20 frames) is found well. Over the whole
-  // clip the tracker is far from the 5 px floor (README, Figures):
-  // 20-30 px here, the body sometimes turning over in flight, so the whole
-  // clip is only guarded against a lost or absent track.
-  EXPECT_LT(Compare(truth, result, 19).error_2d_px, 8.0);
-  EXPECT_LT(accuracy.error_2d_px, 60.0);
+  // With the learned cue (the default when its model is installed, as the
+  // README's set-up does) the whole jump is under the 5 px floor:
+  // 3.8 px here (20-30 px without the cue, the body turning over in flight).
+  EXPECT_LT(Compare(truth, result, 19).error_2d_px, 5.0);
+  EXPECT_LT(accuracy.error_2d_px, 5.0);
   // Every tracked frame carries the pose fields; no other frame does.
   for (const io::FrameRecord& f : result.frames) {
     const bool tracked = f.status == io::FrameStatus::kTracked;
