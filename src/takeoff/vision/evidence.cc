@@ -17,6 +17,8 @@ constexpr int kRatioStep = 4;     // brightness ratio sampled on every 4th row a
 constexpr int kRefineRadius = 3;  // window of the outline refinement: (2 r + 1)^2 pixels
 constexpr int kCoreDepth = 2;     // erosions that leave the silhouette's core
 constexpr int kRefinePasses = 2;
+constexpr int kMaxGrowth = 4;      // a followed athlete grows at most 4 times from one frame to the next
+constexpr int kFollowFrames = 15;  // frames without a silhouette through which the last one is followed
 constexpr float kSigmoidRange = 15.0f;  // the soft foreground saturates beyond +-15
 constexpr int kSigmoidSteps = 40;       // table entries per unit  // a halo two pixels wide takes two passes
 
@@ -273,9 +275,18 @@ EvidenceExtractor::EvidenceExtractor(const BackgroundModel& background, const Op
     sigmoid_[static_cast<size_t>(i)] = static_cast<float>(1.0 / (1.0 + std::exp(-t)));
   }
   ratios_.reserve(static_cast<size_t>((size.width / kRatioStep + 1) * (size.height / kRatioStep + 1)));
+  for (std::vector<int>* v :
+       {&candidates_, &candidate_group_, &group_area_, &group_overlap_, &group_keep_}) {
+    v->reserve(256);
+  }
+  group_box_.reserve(256);
 }
 
-void EvidenceExtractor::Reset() { has_previous_ = false; }
+void EvidenceExtractor::Reset() {
+  has_previous_ = false;
+  previous_area_ = 0;
+  frames_unseen_ = 0;
+}
 
 void EvidenceExtractor::UpdateInverseVariance() {
   cv::multiply(background_.sigma(), background_.sigma(), inverse_variance_);
@@ -469,51 +480,145 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
     }
   }
   const int min_area = static_cast<int>(std::ceil(options_.min_region_fraction * pixels));
-  int largest = 0, largest_area = 0, best_overlap = 0, tracked = 0;
+  const double person_pixels = options_.person_fraction * pixels;
+  auto region_box = [&](int l) {
+    return cv::Rect(stats_.at<int>(l, cv::CC_STAT_LEFT), stats_.at<int>(l, cv::CC_STAT_TOP),
+                    stats_.at<int>(l, cv::CC_STAT_WIDTH), stats_.at<int>(l, cv::CC_STAT_HEIGHT));
+  };
+  // Candidates: seeded regions of at least min_area, largest first.
+  candidates_.clear();
   for (int l = 1; l < count; ++l) {
-    const int area = stats_.at<int>(l, cv::CC_STAT_AREA);
-    if (keep_[2 * l] == 0 || area < min_area) {
+    if (keep_[2 * l] == 0 || stats_.at<int>(l, cv::CC_STAT_AREA) < min_area) {
       keep_[2 * l] = 0;
       continue;
     }
-    if (area > largest_area) {
-      largest_area = area;
-      largest = l;
+    candidates_.push_back(l);
+  }
+  std::sort(candidates_.begin(), candidates_.end(), [&](int a, int b) {
+    const int area_a = stats_.at<int>(a, cv::CC_STAT_AREA), area_b = stats_.at<int>(b, cv::CC_STAT_AREA);
+    return area_a != area_b ? area_a > area_b : a < b;
+  });
+  // Groups: a person whose clothing matches the background in places falls
+  // apart into pieces (arms, legs, head), none of them person-sized. Each
+  // region starts a group unless an earlier (larger) group took it; a group
+  // takes the pieces smaller than a person whose boxes come within
+  // fragment_margin of its own box size, growing as it takes them. Two
+  // person-sized regions are never grouped (two people side by side).
+  const int num_candidates = static_cast<int>(candidates_.size());
+  candidate_group_.assign(static_cast<size_t>(num_candidates), -1);
+  group_box_.clear();
+  group_area_.clear();
+  group_overlap_.clear();
+  for (int i = 0; i < num_candidates; ++i) {
+    if (candidate_group_[static_cast<size_t>(i)] >= 0) continue;
+    const int g = static_cast<int>(group_box_.size());
+    const int first = candidates_[static_cast<size_t>(i)];
+    candidate_group_[static_cast<size_t>(i)] = g;
+    const cv::Rect first_box = region_box(first);
+    const bool leader_is_person = stats_.at<int>(first, cv::CC_STAT_AREA) >= person_pixels;
+    cv::Rect box = first_box;
+    int group_area = stats_.at<int>(first, cv::CC_STAT_AREA);
+    int overlap = keep_[2 * first + 1];
+    for (bool grew = true; grew;) {
+      grew = false;
+      // A person takes the pieces near its own box; a group of pieces grows.
+      const cv::Rect base = leader_is_person ? first_box : box;
+      const int margin = static_cast<int>(options_.fragment_margin * std::max(base.width, base.height));
+      const cv::Rect grown(base.x - margin, base.y - margin, base.width + 2 * margin,
+                           base.height + 2 * margin);
+      for (int j = i + 1; j < num_candidates; ++j) {
+        if (candidate_group_[static_cast<size_t>(j)] >= 0) continue;
+        const int l = candidates_[static_cast<size_t>(j)];
+        if (stats_.at<int>(l, cv::CC_STAT_AREA) >= person_pixels) continue;
+        const cv::Rect r = region_box(l);
+        if ((r & grown).area() == 0) continue;
+        candidate_group_[static_cast<size_t>(j)] = g;
+        box |= r;
+        group_area += stats_.at<int>(l, cv::CC_STAT_AREA);
+        overlap += keep_[2 * l + 1];
+        grew = !leader_is_person;
+      }
     }
-    if (keep_[2 * l + 1] > best_overlap) {
-      best_overlap = keep_[2 * l + 1];
-      tracked = l;
+    group_box_.push_back(box);
+    group_area_.push_back(group_area);
+    group_overlap_.push_back(overlap);
+  }
+  const int num_groups = static_cast<int>(group_box_.size());
+  int largest = -1, largest_area = 0, best_overlap = 0, tracked = -1;
+  for (int g = 0; g < num_groups; ++g) {
+    if (group_area_[static_cast<size_t>(g)] > largest_area) {
+      largest_area = group_area_[static_cast<size_t>(g)];
+      largest = g;
+    }
+    // A region many times the athlete's last area that covers it is not
+    // the athlete (the exposure changed behind them): it is not followed.
+    const bool burst = has_previous_ && group_area_[static_cast<size_t>(g)] > kMaxGrowth * previous_area_;
+    if (!burst && group_overlap_[static_cast<size_t>(g)] > best_overlap) {
+      best_overlap = group_overlap_[static_cast<size_t>(g)];
+      tracked = g;
     }
   }
   const double person_area =
-      std::max(options_.person_fraction * pixels, static_cast<double>(options_.person_relative) * largest_area);
+      std::max(person_pixels, static_cast<double>(options_.person_relative) * largest_area);
   status.people = 0;
-  for (int l = 1; l < count; ++l) {
-    if (keep_[2 * l] != 0 && stats_.at<int>(l, cv::CC_STAT_AREA) >= person_area) ++status.people;
+  for (int g = 0; g < num_groups; ++g) {
+    if (group_area_[static_cast<size_t>(g)] >= person_area) ++status.people;
   }
-  int athlete = tracked != 0 && stats_.at<int>(tracked, cv::CC_STAT_AREA) >= person_area
-                    ? tracked
-                    : largest;
-  if (athlete != 0 && largest_area < options_.person_fraction * pixels) athlete = 0;
-  status.no_person = athlete == 0;
+  // The athlete followed from the previous frames. When the group that
+  // overlaps the previous silhouette most is person-sized, that group alone
+  // is the athlete. Otherwise the athlete has come apart (a torso that
+  // matches the background leaves arms and legs, fast rotation leaves little
+  // overlap, a person who moved further than their size): every group
+  // whose box meets the previous box grown by a quarter of its size, while
+  // together they keep a third of the previous area. A group more than kMaxGrowth times the previous area is never
+  // followed (an exposure change behind the athlete).
+  group_keep_.assign(static_cast<size_t>(num_groups), 0);
+  int follow_area = 0;
+  if (has_previous_) {
+    const int margin = std::max(previous_box_.width, previous_box_.height) / 4;
+    const cv::Rect near(previous_box_.x - margin, previous_box_.y - margin,
+                        previous_box_.width + 2 * margin, previous_box_.height + 2 * margin);
+    for (int g = 0; g < num_groups; ++g) {
+      const int group_area = group_area_[static_cast<size_t>(g)];
+      if (group_area <= kMaxGrowth * previous_area_ &&
+          (group_box_[static_cast<size_t>(g)] & near).area() > 0) {
+        group_keep_[static_cast<size_t>(g)] = 1;
+        follow_area += group_area;
+      }
+    }
+  }
+  const bool tracked_is_person =
+      tracked >= 0 && group_area_[static_cast<size_t>(tracked)] >= person_area;
+  const bool follows = tracked_is_person || (has_previous_ && follow_area > 0 && 3 * follow_area >= previous_area_);
+  int athlete = -1;
+  if (tracked_is_person) {
+    athlete = tracked;
+    std::fill(group_keep_.begin(), group_keep_.end(), 0);
+    group_keep_[static_cast<size_t>(tracked)] = 1;
+  } else if (follows) {
+    for (int g = 0; g < num_groups && athlete < 0; ++g) {
+      if (group_keep_[static_cast<size_t>(g)] != 0) athlete = g;
+    }
+  } else {
+    std::fill(group_keep_.begin(), group_keep_.end(), 0);
+    // Nothing followed: the largest region, once the athlete has been lost
+    // for kFollowFrames (until then no one: someone else walking by is not
+    // the athlete, nor is the sky when the exposure changes).
+    if (!has_previous_ && largest >= 0 && largest_area >= person_pixels) {
+      athlete = largest;
+      group_keep_[static_cast<size_t>(largest)] = 1;
+    }
+  }
+  status.no_person = athlete < 0;
   status.several_people = status.people > 1;
 
-  // The athlete's region and the fragments beside it.
-  cv::Rect box;
-  if (athlete != 0) {
-    box = cv::Rect(stats_.at<int>(athlete, cv::CC_STAT_LEFT), stats_.at<int>(athlete, cv::CC_STAT_TOP),
-                   stats_.at<int>(athlete, cv::CC_STAT_WIDTH),
-                   stats_.at<int>(athlete, cv::CC_STAT_HEIGHT));
-    const int margin = static_cast<int>(options_.fragment_margin * std::max(box.width, box.height));
-    const cv::Rect grown(box.x - margin, box.y - margin, box.width + 2 * margin,
-                         box.height + 2 * margin);
-    for (int l = 1; l < count; ++l) {
-      if (keep_[2 * l] == 0) continue;
-      const cv::Rect r(stats_.at<int>(l, cv::CC_STAT_LEFT), stats_.at<int>(l, cv::CC_STAT_TOP),
-                       stats_.at<int>(l, cv::CC_STAT_WIDTH), stats_.at<int>(l, cv::CC_STAT_HEIGHT));
-      const bool person = stats_.at<int>(l, cv::CC_STAT_AREA) >= person_area;
-      const bool keep = l == athlete || (!person && (r & grown).area() > 0);
-      keep_[2 * l] = keep ? 1 : 0;
+  // The athlete's group and the fragments beside it.
+  if (athlete >= 0) {
+    for (int l = 1; l < count; ++l) keep_[2 * l] = 0;
+    for (int i = 0; i < num_candidates; ++i) {
+      if (group_keep_[static_cast<size_t>(candidate_group_[static_cast<size_t>(i)])] != 0) {
+        keep_[2 * candidates_[static_cast<size_t>(i)]] = 1;
+      }
     }
   } else {
     std::fill(keep_.begin(), keep_.end(), 0);
@@ -613,8 +718,17 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
   status.athlete_box = area > 0 ? cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) : cv::Rect();
   status.cut_by_border =
       area > 0 && (x0 == 0 || y0 == 0 || x1 == cols - 1 || y1 == rows - 1);
-  silhouette.copyTo(previous_);
-  has_previous_ = area > 0;
+  // The last silhouette is remembered through up to kFollowFrames frames
+  // without one, so that the athlete is followed through a brief loss.
+  if (area > 0) {
+    silhouette.copyTo(previous_);
+    previous_area_ = area;
+    previous_box_ = status.athlete_box;
+    has_previous_ = true;
+    frames_unseen_ = 0;
+  } else if (++frames_unseen_ > kFollowFrames) {
+    has_previous_ = false;
+  }
 }
 
 void EvidenceExtractor::Gradients(const cv::Mat& intensity) {

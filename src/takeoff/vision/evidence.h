@@ -172,7 +172,16 @@ class EvidenceExtractor {
   cv::Mat grad_y_;
   std::vector<float> ratios_;
   std::vector<int> keep_;
+  std::vector<int> candidates_;       // SelectAthlete(): seeded regions, largest first
+  std::vector<int> candidate_group_;  // ... the group of each
+  std::vector<cv::Rect> group_box_;   // ... and per group: its box, area and overlap
+  std::vector<int> group_area_;       //     with the previous silhouette
+  std::vector<int> group_overlap_;
+  std::vector<int> group_keep_;       // ... 1 for the athlete's groups
   bool has_previous_ = false;
+  int previous_area_ = 0;  // pixels of the remembered silhouette
+  cv::Rect previous_box_;  // ... and its box
+  int frames_unseen_ = 0;  // frames since the last non-empty silhouette
 };
 
 // Puts a given silhouette (CV_8UC1, > 127 = athlete, the evidence's size
