@@ -255,8 +255,9 @@ Subcommand AddLiveCommand(CLI::App& parent, const GlobalFlags& global) {
   app->add_flag("--no-window", flags->no_window, "No window (headless; also without a display)");
   app->add_option("--out", flags->out, "Folder for live_overlay.mp4 (default: no file)");
   app->add_option("--camera-file", flags->camera_file, "camera.json (intrinsics; pose optional)");
-  app->add_option("--background", flags->background,
-                  "Image of the empty scene (default: learned from the first --learn-s seconds)");
+  CLI::Option* background = app->add_option(
+      "--background", flags->background,
+      "Image of the empty scene (default: learned from the first --learn-s seconds)");
   app->add_option(
       "--poses", flags->poses,
       "Diagnostics: poses (truth.json or analysis.json of the same video) instead of the tracker, "
@@ -265,9 +266,10 @@ Subcommand AddLiveCommand(CLI::App& parent, const GlobalFlags& global) {
                   "Seconds at the start learned as the empty scene (default 1)")
       ->check(CLI::Range(0.1, 60.0));
   app->add_flag(
-      "--learn-whole-video", flags->learn_whole_video,
-      "Replays: learn the empty scene from the whole file first (one pass, as analyze does), "
-      "for recordings with the athlete in the picture from the start");
+         "--learn-whole-video", flags->learn_whole_video,
+         "Replays: learn the empty scene from the whole file first (one pass, as analyze does), "
+         "for recordings with the athlete in the picture from the start")
+      ->excludes(background);
   app->add_option("--athlete-height", flags->athlete_height,
                   "Standing height, metres (default: measured)")
       ->check(CLI::Range(0.5, 2.5));

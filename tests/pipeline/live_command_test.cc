@@ -300,7 +300,7 @@ TEST(LiveCommand, BadFlagsAreUsageErrors) {
   for (const char* flags :
        {"", "--camera 0 --video x.mp4", "--video x.mp4 --learn-s 0", "--video x.mp4 --sex robot",
         "--video x.mp4 --particles 2", "--camera -1", "--video x.mp4 --bogus",
-        "--camera 0 --learn-whole-video"}) {
+        "--camera 0 --learn-whole-video", "--video x.mp4 --learn-whole-video --background e.png"}) {
     const ProgramRun run = RunTakeoff(dir, "live --no-window --no-history " + std::string(flags));
     EXPECT_EQ(run.exit_code, 2) << flags << ": " << run.err;
     EXPECT_EQ(Lines(run.err), 1) << flags << ": " << run.err;
