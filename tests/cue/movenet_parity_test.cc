@@ -79,6 +79,7 @@ std::vector<Case> SyntheticCases(const fs::path& dir) {
                      {0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y),
                       1.5 * std::max(hi_x - lo_x, hi_y - lo_y)}});
   }
+  fs::remove_all(dir);
   return cases;
 }
 
