@@ -159,10 +159,12 @@ int Run(int argc, char** argv) {
     } else if (devset.empty() && arg[0] != '-') {
       devset = arg;
     } else {
-      throw takeoff::UsageError("usage: cue_accuracy DEVSET_DIR [--model lightning|thunder] [--only TEXT]");
+      throw takeoff::UsageError(
+          "usage: cue_accuracy DEVSET_DIR [--model lightning|thunder] [--only TEXT]");
     }
   }
-  if (devset.empty()) throw takeoff::UsageError("usage: cue_accuracy DEVSET_DIR [--model lightning|thunder]");
+  if (devset.empty())
+    throw takeoff::UsageError("usage: cue_accuracy DEVSET_DIR [--model lightning|thunder]");
   if (!fs::is_directory(devset)) throw takeoff::InputError("no folder " + devset);
   cv::setNumThreads(1);
   KeypointDetector::Options options;

@@ -79,7 +79,8 @@ TEST(KeypointDetector, ModelFilesMatchTheirRecordedHashes) {
 }
 
 TEST(KeypointDetector, ConvertingAgainGivesTheSameBytes) {
-  const fs::path dir = fs::temp_directory_path() / ("takeoff_movenet_convert_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("takeoff_movenet_convert_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string command =
       "/usr/bin/python3 '" TAKEOFF_SOURCE_DIR "/tools/movenet/tfjs_to_onnx.py' '" +
@@ -163,7 +164,7 @@ TEST(KeypointDetector, DecodesAsMoveNet) {
   heads.centre = Blob(1, cells);
   heads.regression = Blob(2 * kNumCocoKeypoints, cells);
   heads.offsets = Blob(2 * kNumCocoKeypoints, cells);
-  At(heads.centre, 0, 1, 1) = 0.95f;    // strong, but far from the crop's centre
+  At(heads.centre, 0, 1, 1) = 0.95f;   // strong, but far from the crop's centre
   At(heads.centre, 0, 20, 26) = 0.6f;  // the person
   for (int k = 0; k < kNumCocoKeypoints; ++k) {
     const int row = 8 + 2 * k;

@@ -6,11 +6,10 @@
 // Keypoints must agree within 0.05 px, every head value within 1e-3.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -45,8 +44,8 @@ struct Case {
 };
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("takeoff_movenet_" + name + "_" +
-                                                    std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("takeoff_movenet_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -75,9 +74,10 @@ std::vector<Case> SyntheticCases(const fs::path& dir) {
       lo_y = std::min(lo_y, uv.y());
       hi_y = std::max(hi_y, uv.y());
     }
-    cases.push_back({"synthetic salto frame " + std::to_string(index), frame.clone(),
-                     {0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y),
-                      1.5 * std::max(hi_x - lo_x, hi_y - lo_y)}});
+    cases.push_back(
+        {"synthetic salto frame " + std::to_string(index),
+         frame.clone(),
+         {0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y), 1.5 * std::max(hi_x - lo_x, hi_y - lo_y)}});
   }
   fs::remove_all(dir);
   return cases;
@@ -126,7 +126,8 @@ TEST_P(MovenetParityTest, AgreesWithTensorFlowJs) {
   const fs::path dir = TempDir(std::string(ModelName(model)));
   std::vector<Case> cases;
   const cv::Mat basketball = cv::imread(kBasketball, cv::IMREAD_COLOR);
-  ASSERT_FALSE(basketball.empty()) << kBasketball << " missing: install opencv-doc (scripts/setup.sh)";
+  ASSERT_FALSE(basketball.empty())
+      << kBasketball << " missing: install opencv-doc (scripts/setup.sh)";
   cases.push_back({"basketball, left player", basketball, {100, 280, 440}});
   cases.push_back({"basketball, right player past the edge", basketball, {540, 260, 460}});
   cases.push_back({"basketball, whole picture", basketball, {320, 240, 640}});
@@ -141,7 +142,8 @@ TEST_P(MovenetParityTest, AgreesWithTensorFlowJs) {
     detector.MakeInput(cases[i].bgr, cases[i].crop, &rgb);
     crops.push_back(dir / ("crop" + std::to_string(i) + ".rgb"));
     std::ofstream(crops.back(), std::ios::binary)
-        .write(reinterpret_cast<const char*>(rgb.data), static_cast<std::streamsize>(rgb.total() * 3));
+        .write(reinterpret_cast<const char*>(rgb.data),
+               static_cast<std::streamsize>(rgb.total() * 3));
     inputs.push_back(rgb);
   }
   const nlohmann::json reference = RunReference(model, crops, dir / "reference.json");

@@ -30,9 +30,8 @@ SquareCrop FollowingCrop(const Detection& previous, cv::Size frame,
                          const FollowingCropOptions& options) {
   options.Check();
   const auto seen = [&](CocoKeypoint k) { return Get(previous, k).score > options.min_score; };
-  const bool torso_seen =
-      (seen(CocoKeypoint::kLeftHip) || seen(CocoKeypoint::kRightHip)) &&
-      (seen(CocoKeypoint::kLeftShoulder) || seen(CocoKeypoint::kRightShoulder));
+  const bool torso_seen = (seen(CocoKeypoint::kLeftHip) || seen(CocoKeypoint::kRightHip)) &&
+                          (seen(CocoKeypoint::kLeftShoulder) || seen(CocoKeypoint::kRightShoulder));
   if (!torso_seen) return WholeFrameCrop(frame);
 
   const double centre_x =
@@ -42,8 +41,8 @@ SquareCrop FollowingCrop(const Detection& previous, cv::Size frame,
   double torso = 0;
   for (CocoKeypoint k : {CocoKeypoint::kLeftShoulder, CocoKeypoint::kRightShoulder,
                          CocoKeypoint::kLeftHip, CocoKeypoint::kRightHip}) {
-    torso = std::max({torso, std::abs(centre_x - Get(previous, k).x),
-                      std::abs(centre_y - Get(previous, k).y)});
+    torso = std::max(
+        {torso, std::abs(centre_x - Get(previous, k).x), std::abs(centre_y - Get(previous, k).y)});
   }
   double body = 0;
   for (const DetectedKeypoint& k : previous.keypoints) {
@@ -51,8 +50,8 @@ SquareCrop FollowingCrop(const Detection& previous, cv::Size frame,
     body = std::max({body, std::abs(centre_x - k.x), std::abs(centre_y - k.y)});
   }
   double half = std::max(options.torso_factor * torso, options.body_factor * body);
-  half = std::min(half, std::max({centre_x, frame.width - centre_x, centre_y,
-                                  frame.height - centre_y}));
+  half = std::min(half,
+                  std::max({centre_x, frame.width - centre_x, centre_y, frame.height - centre_y}));
   if (!(half > 0) || half > 0.5 * std::max(frame.width, frame.height)) {
     return WholeFrameCrop(frame);
   }

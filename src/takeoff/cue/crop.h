@@ -20,10 +20,10 @@ namespace takeoff::cue {
 
 // The constants of the authors' cropping.
 struct FollowingCropOptions {
-  float min_score = 0.2f;      // a keypoint counts as seen above this score, 0..1
-  double torso_factor = 1.9;   // half side >= this times the torso's extent from the hips, > 0
-  double body_factor = 1.2;    // half side >= this times the seen body's extent, > 0
-  void Check() const;          // throws InvalidOptions naming the field
+  float min_score = 0.2f;     // a keypoint counts as seen above this score, 0..1
+  double torso_factor = 1.9;  // half side >= this times the torso's extent from the hips, > 0
+  double body_factor = 1.2;   // half side >= this times the seen body's extent, > 0
+  void Check() const;         // throws InvalidOptions naming the field
 };
 
 // The whole frame: a square of side max(width, height) on the frame's centre

@@ -5,10 +5,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/dnn.hpp>
+#include <sstream>
 
 #include "takeoff/core/check.h"
 #include "takeoff/core/error.h"
@@ -55,9 +54,9 @@ void CheckBlob(const cv::Mat& blob, int channels, int cells, std::string_view na
 }  // namespace
 
 const std::array<std::string_view, kNumCocoKeypoints> kCocoKeypointNames = {
-    "nose",       "left_eye",  "right_eye",  "left_ear",   "right_ear",   "left_shoulder",
+    "nose",           "left_eye",   "right_eye",   "left_ear",   "right_ear",   "left_shoulder",
     "right_shoulder", "left_elbow", "right_elbow", "left_wrist", "right_wrist", "left_hip",
-    "right_hip",  "left_knee", "right_knee", "left_ankle", "right_ankle"};
+    "right_hip",      "left_knee",  "right_knee",  "left_ankle", "right_ankle"};
 
 std::optional<Keypoint> ToKeypoint(CocoKeypoint coco) {
   const int ours = kCocoToOurs[static_cast<int>(coco)];
@@ -295,7 +294,8 @@ void KeypointDetector::Decode(const Heads& heads, const SquareCrop& crop,
     }
     const int row = best_k / cells;
     const int col = best_k - row * cells;
-    const float y = (static_cast<float>(row) + Heads::At(heads.offsets, 2 * k, row, col)) * scale_y_;
+    const float y =
+        (static_cast<float>(row) + Heads::At(heads.offsets, 2 * k, row, col)) * scale_y_;
     const float x =
         (static_cast<float>(col) + Heads::At(heads.offsets, 2 * k + 1, row, col)) * scale_x_;
     DetectedKeypoint& out = detection->keypoints[k];

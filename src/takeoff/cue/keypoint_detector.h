@@ -33,12 +33,11 @@
 #include <array>
 #include <filesystem>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "takeoff/core/keypoints.h"
 
@@ -99,18 +98,19 @@ struct SquareCrop {
 
 // One decoded keypoint.
 struct DetectedKeypoint {
-  double x = 0;      // u, image pixels
-  double y = 0;      // v, image pixels
-  float score = 0;   // keypoint heatmap at the chosen cell, 0..1
+  double x = 0;     // u, image pixels
+  double y = 0;     // v, image pixels
+  float score = 0;  // keypoint heatmap at the chosen cell, 0..1
 };
 
 // The network's four dense outputs for one crop, NCHW blobs [1, C, H, W] of
 // CV_32F with H = W = S/4 cells, as the ONNX graph gives them.
 struct Heads {
-  cv::Mat heatmaps;    // [1,17,H,W] sigmoid keypoint heatmaps, COCO order, 0..1
-  cv::Mat centre;      // [1,1,H,W] sigmoid person-centre heatmap, 0..1
-  cv::Mat regression;  // [1,34,H,W] channel 2k: dy, 2k+1: dx of keypoint k from a centre cell, cells
-  cv::Mat offsets;     // [1,34,H,W] channel 2k: dy, 2k+1: dx of keypoint k inside its cell, cells
+  cv::Mat heatmaps;  // [1,17,H,W] sigmoid keypoint heatmaps, COCO order, 0..1
+  cv::Mat centre;    // [1,1,H,W] sigmoid person-centre heatmap, 0..1
+  cv::Mat
+      regression;   // [1,34,H,W] channel 2k: dy, 2k+1: dx of keypoint k from a centre cell, cells
+  cv::Mat offsets;  // [1,34,H,W] channel 2k: dy, 2k+1: dx of keypoint k inside its cell, cells
 
   // Value of channel `c` of `blob` at cell (row, col); no bounds check in Release.
   static float At(const cv::Mat& blob, int c, int row, int col) {
@@ -120,13 +120,13 @@ struct Heads {
 
 // What one Detect() found.
 struct Detection {
-  SquareCrop crop;                                             // the crop it ran on
-  std::array<DetectedKeypoint, kNumCocoKeypoints> keypoints;   // COCO order
-  int centre_row = 0;       // the person-centre cell the decoding chose
+  SquareCrop crop;                                            // the crop it ran on
+  std::array<DetectedKeypoint, kNumCocoKeypoints> keypoints;  // COCO order
+  int centre_row = 0;  // the person-centre cell the decoding chose
   int centre_col = 0;
-  float centre_score = 0;   // the centre heatmap there (unweighted), 0..1: is a person there
-  float mean_score = 0;     // mean keypoint score, 0..1
-  Heads heads;              // the dense outputs (owned by the detector, reused next call)
+  float centre_score = 0;  // the centre heatmap there (unweighted), 0..1: is a person there
+  float mean_score = 0;    // mean keypoint score, 0..1
+  Heads heads;             // the dense outputs (owned by the detector, reused next call)
 };
 
 // Runs MoveNet on square crops of BGR frames.
@@ -134,8 +134,9 @@ class KeypointDetector {
  public:
   struct Options {
     MovenetModel model = MovenetModel::kLightning;
-    std::filesystem::path model_dir;  // folder of movenet-*.onnx / .decode.json; empty: DefaultModelDir()
-    void Check() const;               // nothing to check today; kept for the Options convention
+    std::filesystem::path
+        model_dir;       // folder of movenet-*.onnx / .decode.json; empty: DefaultModelDir()
+    void Check() const;  // nothing to check today; kept for the Options convention
   };
 
   // Loads the model; throws InputError (naming the file and telling to run
@@ -183,14 +184,14 @@ class KeypointDetector {
   Options options_;
   int input_size_ = 0;
   int heatmap_size_ = 0;
-  float distance_offset_ = 0;           // graph's +1.8 cells (float16 value)
-  float scale_y_ = 0, scale_x_ = 0;     // graph's normalised units per cell (float16 1/H)
-  std::vector<float> centre_weight_;    // graph's centre weighting, H*W row-major
+  float distance_offset_ = 0;         // graph's +1.8 cells (float16 value)
+  float scale_y_ = 0, scale_x_ = 0;   // graph's normalised units per cell (float16 1/H)
+  std::vector<float> centre_weight_;  // graph's centre weighting, H*W row-major
   struct Network;
-  std::unique_ptr<Network> network_;    // the OpenCV net and its buffers
-  cv::Mat rgb_;                         // Detect()'s input crop
-  cv::Mat blob_;                        // [1,3,S,S] float network input
-  std::vector<cv::Mat> outputs_;        // forward() outputs, reused
+  std::unique_ptr<Network> network_;  // the OpenCV net and its buffers
+  cv::Mat rgb_;                       // Detect()'s input crop
+  cv::Mat blob_;                      // [1,3,S,S] float network input
+  std::vector<cv::Mat> outputs_;      // forward() outputs, reused
   Detection detection_;
 };
 
