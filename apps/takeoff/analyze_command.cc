@@ -79,6 +79,9 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
     detector = std::make_unique<pipeline::DetectorCue>(cue);
     options.keypoints = detector.get();
   }
+  // The cue narrows the search: half the particles track as well
+  // (bench/track_accuracy.sh prints the trade-off) at two thirds of the CPU.
+  if (flags.particles == 0 && options.keypoints != nullptr) options.tracker.filter.num_particles = 60;
   if (flags.cue_weight >= 0) options.tracker.scoring.cue_weight = static_cast<float>(flags.cue_weight);
   options.tracker.filter.num_threads = flags.threads;
   options.tracker.filter.seed = flags.seed;
@@ -141,7 +144,7 @@ Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global) {
       ->check(CLI::Range(0.0, 1000.0));
   app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 256));
-  app->add_option("--particles", flags->particles, "Particles per hypothesis (default 120)")
+  app->add_option("--particles", flags->particles, "Particles per hypothesis (default 60 with a keypoint cue, 120 without)")
       ->check(CLI::Range(8, 100000));
   app->add_option("--layers", flags->layers, "Annealed refinement layers (default 1)")
       ->check(CLI::Range(0, 10));

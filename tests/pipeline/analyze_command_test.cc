@@ -72,7 +72,7 @@ TEST(AnalyzeCommand, TracksAStraightJump) {
   EXPECT_GE(accuracy.fraction_tracked, 0.98);
   // With the learned cue (the default when its model is installed, as the
   // README's set-up does) the whole jump is under the 5 px floor:
-  // 3.8 px here (20-30 px without the cue, the body turning over in flight).
+  // 3.9 px here (20-30 px without the cue, the body turning over in flight).
   EXPECT_LT(Compare(truth, result, 19).error_2d_px, 5.0);
   EXPECT_LT(accuracy.error_2d_px, 5.0);
   // Every tracked frame carries the pose fields; no other frame does.
