@@ -91,14 +91,15 @@ TEST(MeasureJumps, RecoversRandomTakeoffsWithoutNoise) {
         << jump.takeoff_velocity_mps.transpose() << " shortening " << jump.landing_shortening_m
         << " method " << static_cast<int>(m.landing_method) << " landing frame " << m.landing_frame
         << " truth " << truth.landing_frame << " yaw " << spec.facing_yaw_rad;
-    // Frames are exact unless the instant lies within the time tolerance of a frame.
-    auto near_frame = [&](double t) {
-      return std::abs(t * spec.fps - std::round(t * spec.fps)) < 0.05;
+    // Frames are exact unless the instant lies within its time tolerance
+    // (asserted above) of a frame.
+    auto near_frame = [&](double t, double tolerance_s) {
+      return std::abs(t * spec.fps - std::round(t * spec.fps)) < tolerance_s * spec.fps;
     };
-    if (!near_frame(truth.takeoff_time_s)) {
+    if (!near_frame(truth.takeoff_time_s, 0.05 * frame_s)) {
       ASSERT_EQ(m.takeoff_frame, truth.takeoff_frame) << "trial " << trial;
     }
-    if (!near_frame(truth.landing_time_s)) {
+    if (!near_frame(truth.landing_time_s, legs_move ? 0.003 : 0.05 * frame_s)) {
       ASSERT_EQ(m.landing_frame, truth.landing_frame) << "trial " << trial;
     }
     worst_instant_frames = std::max({worst_instant_frames,
@@ -266,7 +267,7 @@ TEST(MeasureJumps, RejectsBadOptions) {
   options.min_flight_frames = 1;
   EXPECT_THROW(options.Check(), InvalidOptions);
   options = {};
-  options.liftoff_max_clearance_m = options.liftoff_min_clearance_m;
+  options.liftoff_min_clearance_m = 0.0;
   EXPECT_THROW(options.Check(), InvalidOptions);
   const BodySeries empty;
   EXPECT_THROW(MeasureJumps(MakeSyntheticSeries({}).series, FootContactSeries{}, {}),

@@ -7,6 +7,23 @@
 #include "takeoff/core/error.h"
 
 namespace takeoff {
+namespace {
+
+// Whether the wrist `k` of frame f is low and still (contact.h).
+bool HandDown(const BodySeries& series, int f, Keypoint k, const FootContactOptions& options) {
+  const BodySample& s = series.samples[f];
+  if (s.at(k).z() >= options.hand_max_height_m) return false;
+  double slowest = std::numeric_limits<double>::infinity();
+  for (const int g : {f - 1, f + 1}) {
+    if (g < 0 || g >= series.size() || !series.samples[g].valid) continue;
+    const double dt = std::abs(series.samples[g].time_s - s.time_s);
+    if (dt <= 0.0) continue;
+    slowest = std::min(slowest, (series.samples[g].at(k) - s.at(k)).norm() / dt);
+  }
+  return slowest < options.hand_max_speed_mps;
+}
+
+}  // namespace
 
 void FootContactOptions::Check() const {
   CheckOption(clearance_threshold_m > 0.0, "clearance_threshold_m", clearance_threshold_m,
@@ -16,6 +33,10 @@ void FootContactOptions::Check() const {
   CheckOption(reference_quantile >= 0.0 && reference_quantile <= 1.0, "reference_quantile",
               reference_quantile, "0 <= reference_quantile <= 1");
   smoothing.Check();
+  CheckOption(hand_max_height_m > 0.0, "hand_max_height_m", hand_max_height_m,
+              "hand_max_height_m > 0");
+  CheckOption(hand_max_speed_mps > 0.0, "hand_max_speed_mps", hand_max_speed_mps,
+              "hand_max_speed_mps > 0");
 }
 
 FootContactSeries DetectFootContact(const BodySeries& series, const FootContactOptions& options) {
@@ -62,6 +83,8 @@ FootContactSeries DetectFootContact(const BodySeries& series, const FootContactO
     c.right = down[2] || down[3];
     c.left_clearance_m = std::min(clearance[0], clearance[1]);
     c.right_clearance_m = std::min(clearance[2], clearance[3]);
+    c.left_hand = HandDown(series, f, Keypoint::kLeftWrist, options);
+    c.right_hand = HandDown(series, f, Keypoint::kRightWrist, options);
   }
   return result;
 }

@@ -10,6 +10,14 @@
 // contact when its smaller clearance (heights smoothed by a Savitzky–Golay
 // filter) is below `clearance_threshold_m` and that keypoint's vertical speed
 // is below `max_vertical_speed_mps`. Lost frames have no contact state.
+//
+// Hand support (a flic-flac's, a handspring's) is detected too, since a
+// flight of the feet that the hands interrupt is two ballistic arcs, not
+// one: a hand is down when its wrist is lower than `hand_max_height_m` above
+// the floor (z = 0) and nearly still, i.e. its speed towards the previous
+// or the next valid frame (whichever is smaller) is below
+// `hand_max_speed_mps`. The loose test errs towards support at the frames
+// next to a touch; jump_metrics.h finds the sub-frame instants.
 
 #include <array>
 #include <vector>
@@ -25,6 +33,10 @@ struct FootContactOptions {
   double max_vertical_speed_mps = 1.0;  // a foot moving faster vertically is not down; > 0
   double reference_quantile = 0.1;      // of each foot keypoint's height; in [0, 1]
   SavitzkyGolayFilter::Options smoothing = {.half_window = 2, .polynomial_order = 2};
+  // A wrist lower than this above the floor may be on it (a hand on its
+  // fingertips puts the wrist about one hand length up: 0.13-0.21 m); > 0.
+  double hand_max_height_m = 0.3;
+  double hand_max_speed_mps = 0.5;  // a planted hand's wrist moves slower than this; > 0
   void Check() const;  // throws InvalidOptions naming the field
 };
 
@@ -36,8 +48,12 @@ struct FootContact {
   double left_clearance_m = 0.0;   // smaller smoothed clearance of left ankle and toe
   double right_clearance_m = 0.0;  // same for the right foot
   double raw_clearance_m = 0.0;    // smallest unsmoothed clearance of the four foot keypoints
+  bool left_hand = false;          // left hand on the floor (its wrist low and still)
+  bool right_hand = false;         // right hand on the floor
   // Whether any foot is on the floor.
   bool any() const { return left || right; }
+  // Whether any hand is on the floor.
+  bool hands() const { return left_hand || right_hand; }
 };
 
 // Foot keypoints in the order of FootContactSeries::reference_height_m.

@@ -6,6 +6,9 @@
 #include <optional>
 #include <string>
 
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
 #include "takeoff/biomech/rotation.h"
 #include "takeoff/core/error.h"
 
@@ -25,8 +28,11 @@ double Median(std::vector<double> values) {
   return median;
 }
 
-// Sub-frame instant of leaving (`rising`) or reaching the floor from frames
-// [begin, end] of the series; see jump_metrics.h.
+// Noise-robust sub-frame instant of leaving (`rising`) or reaching the
+// floor from frames [begin, end]: for each frame whose feet are between
+// `liftoff_min_clearance_m` and `liftoff_max_clearance_m` above the floor,
+// where the fitted trajectory had risen (or will fall) by that clearance,
+// i.e. the feet taken to move with the COM; the median over frames.
 std::optional<double> ParabolaInstant(const BodySeries& series, const FootContactSeries& contact,
                                       const BallisticFit& fit, int begin, int end, bool rising,
                                       const JumpMetricsOptions& options) {
@@ -55,66 +61,211 @@ std::optional<double> ParabolaInstant(const BodySeries& series, const FootContac
   return Median(instants);
 }
 
-// Sub-frame instant from each foot keypoint's own trajectory: its height
-// relative to the fitted COM, r(t) = z_k(t) − z_fit(t), is extrapolated from
-// the first (`rising`) or last airborne frames where that keypoint is proved
-// off the floor, by a polynomial of degree `order` through order + 1 frames,
-// and the instant solves z_fit(t) + r(t) = reference height of k. Rising:
-// the latest keypoint instant (the last foot point to leave); falling: the
-// earliest (the first to touch). `edge` is the last contact frame (rising)
-// or the first contact frame (falling); the root is searched between the
-// sample `search` frames beyond it and the nearest proving frame.
-std::optional<double> ExtrapolatedInstant(const BodySeries& series,
-                                          const FootContactSeries& contact,
-                                          const BallisticFit& fit, int edge, int first_air,
-                                          int last_air, bool rising,
-                                          const JumpMetricsOptions& options) {
-  const int order = options.instant_extrapolation_order;
+// Noise of the foot keypoints' heights, metres: from the second differences
+// of each foot keypoint's height over frames where that foot rests (a foot
+// at rest has none but its noise; std of a second difference = sqrt(6) σ),
+// robustly (median absolute value / 0.6745).
+double FootNoise(const BodySeries& series, const FootContactSeries& contact) {
+  std::vector<double> values;
+  for (int f = 1; f + 1 < series.size(); ++f) {
+    const FootContact& c0 = contact.frames[f - 1];
+    const FootContact& c1 = contact.frames[f];
+    const FootContact& c2 = contact.frames[f + 1];
+    if (!c0.valid || !c1.valid || !c2.valid) continue;
+    for (int k = 0; k < 4; ++k) {
+      const bool left = k < 2;
+      if (!(left ? c0.left && c1.left && c2.left : c0.right && c1.right && c2.right)) continue;
+      const Keypoint id = kFootKeypoints[k];
+      values.push_back(std::abs(series.samples[f + 1].at(id).z() -
+                                2.0 * series.samples[f].at(id).z() +
+                                series.samples[f - 1].at(id).z()));
+    }
+  }
+  if (values.empty()) return 0.0;
+  return Median(values) / 0.6745 / std::sqrt(6.0);
+}
+
+// Angular velocity (world frame, rad/s) of the whole body about its COM
+// over the airborne frames from q on in direction `dir` (+1 later, -1
+// earlier): the rotation that best carries the keypoints' offsets from the
+// COM at q onto those `kSpinFrames` frames on (least squares, Kabsch),
+// over the time between them. The whole body, not the trunk alone: a pike
+// folds the trunk onto the legs without turning the body. Zero when those
+// frames are lost.
+Eigen::Vector3d SpinAfter(const BodySeries& series, int q, int dir) {
+  constexpr int kSpinFrames = 2;  // two frames average the noise of one
+  const BodySample& sq = series.samples[q];
+  for (int m = kSpinFrames; m >= 1; --m) {
+    const int r = q + dir * m;
+    if (r < 0 || r >= series.size() || !series.samples[r].valid) continue;
+    const BodySample& sr = series.samples[r];
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < kNumKeypoints; ++k) {
+      covariance += (sr.keypoints_in_world[k] - sr.com_in_world) *
+                    (sq.keypoints_in_world[k] - sq.com_in_world).transpose();
+    }
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance,
+                                                Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d correction = Eigen::Matrix3d::Identity();
+    correction(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
+    const Eigen::Matrix3d r_from_q = svd.matrixU() * correction * svd.matrixV().transpose();
+    const Eigen::AngleAxisd delta(r_from_q);
+    return delta.axis() * delta.angle() / (sr.time_s - sq.time_s);
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+// Sub-frame instant at which keypoint `k` leaves (`rising`) or reaches
+// (falling) its support, from the kink in its height between two branches:
+// the support branch, its height at the support frame e extended by its
+// slope towards the frame beyond (the toe rolls on its tip while pushing),
+// and the flight branch, the fitted COM height plus the keypoint's offset
+// from it at the nearest airborne frame q = e ± 1, turned with the body's
+// angular velocity there (over the fraction of a frame between them the
+// body moves nearly rigidly: its shape barely changes, while the COM moves
+// by its full take-off speed and the body turns at its take-off spin). The instant is where the branches cross
+// between t_e and t_q. When the keypoint is already above its support line
+// at e, or still on it at q (within `tolerance`: the support line is
+// extrapolated over a frame), the pair moves by one frame (at most
+// `max_shift` times). nullopt when a frame is lost or nothing crosses.
+std::optional<double> KinkInstant(const BodySeries& series, const BallisticFit& fit, Keypoint k,
+                                  int edge, bool rising, int max_shift, double tolerance,
+                                  bool may_go_back) {
   const int n = series.size();
+  const int dir = rising ? 1 : -1;  // from the support towards the air
+  int e = edge;
+  int moved = 0;  // +1 after moving into the air, -1 after moving back
+  std::optional<double> fallback;
+  for (int attempt = 0; attempt <= max_shift; ++attempt) {
+    const int q = e + dir;
+    const int before = e - dir;
+    if (e < 0 || e >= n || q < 0 || q >= n) return fallback;
+    const BodySample& se = series.samples[e];
+    const BodySample& sq = series.samples[q];
+    if (!se.valid || !sq.valid) return fallback;
+    const double te = se.time_s;
+    const double he = se.at(k).z();
+    double slope = 0.0;  // of the support line, from e and the frame before it
+    if (before >= 0 && before < n && series.samples[before].valid) {
+      const BodySample& sb = series.samples[before];
+      slope = (he - sb.at(k).z()) / (te - sb.time_s);
+    }
+    const Eigen::Vector3d spin = SpinAfter(series, q, dir);
+    auto turned = [&](const Eigen::Vector3d& v, double dt) -> Eigen::Vector3d {
+      const Eigen::Vector3d turn = spin * dt;
+      const double angle = turn.norm();
+      return angle < 1e-12 ? v : Eigen::Vector3d(Eigen::AngleAxisd(angle, turn / angle) * v);
+    };
+    const Eigen::Vector3d offset = sq.at(k) - fit.PositionAt(sq.time_s);
+    auto gap = [&](double t) {  // flight branch above the support branch
+      return fit.PositionAt(t).z() + turned(offset, t - sq.time_s).z() - (he + slope * (t - te));
+    };
+    const double tq = sq.time_s;
+    const double gap_e = gap(te), gap_q = gap(tq);
+    if (gap_e <= 0.0 && gap_q > 0.0) {
+      double on = te, off = tq;  // gap(on) <= 0 < gap(off)
+      for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (on + off);
+        (gap(mid) > 0.0 ? off : on) = mid;
+      }
+      const double root = 0.5 * (on + off);
+      // e lies on the flight branch after a move into the air: it was the
+      // barely-off frame of the previous pair, whose root holds.
+      if (moved > 0 && fallback && gap_e > -tolerance) return fallback;
+      if (moved == 0 && may_go_back && gap_e > -tolerance) {
+        // e itself lies on the flight branch: it may be the first frame
+        // off the floor. The pair before it decides.
+        fallback = root;
+        moved = -1;
+        e = before;
+        continue;
+      }
+      if (gap_q > tolerance || moved < 0) return root;
+      // q is barely above the line: it may still be on its support. Keep
+      // this root unless the next pair shows the kink further on.
+      fallback = root;
+      moved = 1;
+      e = q;
+      continue;
+    }
+    if (gap_q <= 0.0) {  // still on the support at q: the kink is further on
+      if (moved < 0) return fallback;
+      moved = 1;
+      e = q;
+      continue;
+    }
+    // gap_e > 0: already off the support at e.
+    if (fallback) return fallback;  // e was the barely-off frame of the previous pair
+    if (gap_e <= tolerance) {
+      if (moved != 0 || !may_go_back) return te;
+      // e lies on the flight branch: the pair before it decides, and
+      // without a kink there e itself holds.
+      fallback = te;
+      moved = -1;
+      e = before;
+      continue;
+    }
+    if (moved > 0) return fallback;
+    moved = -1;
+    e = before;
+  }
+  return fallback;
+}
+
+// The take-off (`rising`: the last foot to leave) or landing (the first
+// foot to touch) instant from the feet on the floor at the edge frame: per
+// foot its lower keypoint, if it is within the contact clearance there.
+std::optional<double> FeetInstant(const BodySeries& series, const FootContactSeries& contact,
+                                  const BallisticFit& fit, int edge, bool rising,
+                                  const JumpMetricsOptions& options) {
+  if (edge < 0 || edge >= series.size() || !series.samples[edge].valid) return std::nullopt;
+  const BodySample& s = series.samples[edge];
   std::optional<double> result;
-  for (int k = 0; k < 4; ++k) {
-    std::vector<double> ts, rs;
-    const int step = rising ? 1 : -1;
-    for (int f = rising ? first_air : last_air;
-         f >= first_air && f <= last_air && static_cast<int>(ts.size()) <= order; f += step) {
-      const BodySample& s = series.samples[f];
-      if (!s.valid) break;
-      const double clearance = contact.Clearance(s, k);
-      if (clearance < options.liftoff_min_clearance_m) {
-        if (ts.empty()) continue;
+  for (int foot = 0; foot < 2; ++foot) {
+    const int lower = contact.Clearance(s, 2 * foot) <= contact.Clearance(s, 2 * foot + 1)
+                          ? 2 * foot
+                          : 2 * foot + 1;
+    if (contact.Clearance(s, lower) >= contact.clearance_threshold_m) continue;
+    // The contact states also weigh the smoothed speed of both foot points;
+    // the support branch starts at the last (first) frame where this
+    // keypoint still rests, i.e. moved less than the support tolerance.
+    int e = edge;
+    const int dir = rising ? 1 : -1;
+    const Keypoint keypoint = kFootKeypoints[lower];
+    for (int m = 0; !rising && m < options.instant_search_frames; ++m) {
+      const int next = e + dir;
+      if (next < 0 || next >= series.size() || !series.samples[next].valid) break;
+      if (std::abs(series.samples[next].at(keypoint).z() - series.samples[e].at(keypoint).z()) >
+          options.support_tolerance_m) {
         break;
       }
-      ts.push_back(s.time_s);
-      rs.push_back(s.at(kFootKeypoints[k]).z() - fit.PositionAt(s.time_s).z());
+      e = next;
     }
-    if (static_cast<int>(ts.size()) <= order) continue;
-    // Lagrange polynomial through (ts, rs).
-    auto r = [&](double t) {
-      double sum = 0.0;
-      for (size_t i = 0; i < ts.size(); ++i) {
-        double term = rs[i];
-        for (size_t j = 0; j < ts.size(); ++j) {
-          if (j != i) term *= (t - ts[j]) / (ts[i] - ts[j]);
-        }
-        sum += term;
-      }
-      return sum;
-    };
-    auto clearance_at = [&](double t) {
-      return fit.PositionAt(t).z() + r(t) - contact.reference_height_m[k];
-    };
-    const int far_frame =
-        std::clamp(edge - step * (options.instant_search_frames - 1), 0, n - 1);
-    double near_t = ts.front();
-    double far_t = series.samples[far_frame].time_s;
-    if (clearance_at(near_t) <= 0.0) continue;
-    if (clearance_at(far_t) > 0.0) continue;  // no crossing in reach
-    for (int i = 0; i < 60; ++i) {  // bisection: far side below the floor, near side above
-      const double mid = 0.5 * (near_t + far_t);
-      (clearance_at(mid) > 0.0 ? near_t : far_t) = mid;
-    }
-    const double instant = 0.5 * (near_t + far_t);
-    if (!result || (rising ? instant > *result : instant < *result)) result = instant;
+    const std::optional<double> instant =
+        KinkInstant(series, fit, kFootKeypoints[lower], e, rising, options.instant_search_frames,
+                    options.support_tolerance_m, /*may_go_back=*/true);
+    if (!instant) continue;
+    if (!result || (rising ? *instant > *result : *instant < *result)) result = instant;
+  }
+  return result;
+}
+
+// The instant the hands leave (`rising`) or reach the floor, from the wrists
+// down at the support frame `edge`; the mirror of FeetInstant().
+std::optional<double> HandsInstant(const BodySeries& series, const FootContactSeries& contact,
+                                   const BallisticFit& fit, int edge, bool rising,
+                                   const JumpMetricsOptions& options) {
+  if (edge < 0 || edge >= series.size() || !contact.frames[edge].valid) return std::nullopt;
+  std::optional<double> result;
+  const FootContact& c = contact.frames[edge];
+  for (const auto& [down, wrist] : {std::pair{c.left_hand, Keypoint::kLeftWrist},
+                                    std::pair{c.right_hand, Keypoint::kRightWrist}}) {
+    if (!down) continue;
+    const std::optional<double> instant =
+        KinkInstant(series, fit, wrist, edge, rising, options.instant_search_frames,
+                    options.support_tolerance_m, /*may_go_back=*/true);
+    if (!instant) continue;
+    if (!result || (rising ? *instant > *result : *instant < *result)) result = instant;
   }
   return result;
 }
@@ -186,9 +337,8 @@ void JumpMetricsOptions::Check() const {
               "liftoff_min_clearance_m > 0");
   CheckOption(liftoff_max_clearance_m > liftoff_min_clearance_m, "liftoff_max_clearance_m",
               liftoff_max_clearance_m, "liftoff_max_clearance_m > liftoff_min_clearance_m");
-  CheckOption(instant_extrapolation_order >= -1 && instant_extrapolation_order <= 2,
-              "instant_extrapolation_order", instant_extrapolation_order,
-              "-1 <= instant_extrapolation_order <= 2");
+  CheckOption(support_tolerance_m >= 0.0, "support_tolerance_m", support_tolerance_m,
+              "support_tolerance_m >= 0");
   CheckOption(instant_search_frames >= 1, "instant_search_frames", instant_search_frames,
               "instant_search_frames >= 1");
 }
@@ -207,6 +357,9 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
     }
   }
   const double g = options.gravity_mps2;
+  // Single-frame kinks need keypoints steadier than the support tolerance;
+  // noisier poses take the median over frames instead.
+  const bool noisy = FootNoise(series, contact) > 0.5 * options.support_tolerance_m;
   std::vector<JumpMetrics> jumps;
   int previous_landing = -1;
   int f = 0;
@@ -223,45 +376,83 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
     f = b;
     if (b >= num_frames) break;  // the series ends in the air: no landing to measure
 
-    // Fit frames: airborne by height, not merely by foot speed.
-    std::vector<int> air_frames, fit_frames;
+    // Ballistic arcs: the airborne frames, split where the hands support the
+    // body (a flic-flac); each arc is fitted on its own.
+    struct Arc {
+      std::vector<int> frames;      // airborne frames, in order
+      std::vector<int> fit_frames;  // those clearly airborne, which the fit uses
+      BallisticFit fit;
+    };
+    std::vector<Arc> arcs(1);
+    std::vector<HandSupport> supports;
     for (int k = a + 1; k < b; ++k) {
       if (state[k] != FrameState::kAir) continue;
-      air_frames.push_back(k);
-      const FootContact& c = contact.frames[k];
-      if (std::min(c.left_clearance_m, c.right_clearance_m) >= contact.clearance_threshold_m) {
-        fit_frames.push_back(k);
+      if (contact.frames[k].hands()) {
+        if (!supports.empty() && arcs.back().frames.empty()) {
+          supports.back().last_frame = k;
+        } else {
+          supports.push_back({k, k});
+          arcs.emplace_back();
+        }
+        continue;
       }
+      arcs.back().frames.push_back(k);
     }
-    if (static_cast<int>(fit_frames.size()) < options.min_flight_frames) fit_frames = air_frames;
-    if (static_cast<int>(fit_frames.size()) < options.min_flight_frames) continue;
-    std::vector<double> times;
-    std::vector<Eigen::Vector3d> positions;
-    for (const int k : fit_frames) {
-      times.push_back(series.samples[k].time_s);
-      positions.push_back(series.samples[k].com_in_world);
+    // Each arc needs its frames; a support next to a too-short arc is not
+    // trusted, and the flight is fitted as one arc.
+    bool arcs_ok = true;
+    for (const Arc& arc : arcs) {
+      arcs_ok = arcs_ok && static_cast<int>(arc.frames.size()) >= options.min_flight_frames;
+    }
+    if (!arcs_ok || arcs.size() == 1) {
+      Arc whole;
+      for (int k = a + 1; k < b; ++k) {
+        if (state[k] == FrameState::kAir) whole.frames.push_back(k);
+      }
+      arcs.assign(1, whole);
+      supports.clear();
+    }
+    if (static_cast<int>(arcs.front().frames.size()) < options.min_flight_frames) continue;
+    for (Arc& arc : arcs) {
+      // Fit frames: airborne by height, not merely by foot speed.
+      std::vector<int>& fit_frames = arc.fit_frames;
+      for (const int k : arc.frames) {
+        const FootContact& c = contact.frames[k];
+        if (std::min(c.left_clearance_m, c.right_clearance_m) >= contact.clearance_threshold_m) {
+          fit_frames.push_back(k);
+        }
+      }
+      if (static_cast<int>(fit_frames.size()) < options.min_flight_frames) fit_frames = arc.frames;
+      std::vector<double> times;
+      std::vector<Eigen::Vector3d> positions;
+      for (const int k : fit_frames) {
+        times.push_back(series.samples[k].time_s);
+        positions.push_back(series.samples[k].com_in_world);
+      }
+      arc.fit = FitBallistic(times, positions, g);
     }
     JumpMetrics jump;
-    jump.flight_fit = FitBallistic(times, positions, g);
-    jump.num_fit_frames = static_cast<int>(fit_frames.size());
-    const BallisticFit& fit = jump.flight_fit;
+    jump.flight_fit = arcs.front().fit;
+    jump.landing_fit = arcs.back().fit;
+    for (const Arc& arc : arcs) jump.num_fit_frames += static_cast<int>(arc.frames.size());
+    const BallisticFit& first_fit = arcs.front().fit;
+    const BallisticFit& last_fit = arcs.back().fit;
+    const int first_air = arcs.front().frames.front();
+    const int last_air = arcs.back().frames.back();
+    const int first_fitted = arcs.front().fit_frames.front();
+    const int last_fitted = arcs.back().fit_frames.back();
 
     // Sub-frame instants.
     const int search = options.instant_search_frames;
     std::optional<double> takeoff_instant, landing_instant;
-    if (options.instant_extrapolation_order >= 0) {
-      takeoff_instant =
-          ExtrapolatedInstant(series, contact, fit, a, a + 1, b - 1, true, options);
-      landing_instant =
-          ExtrapolatedInstant(series, contact, fit, b, a + 1, b - 1, false, options);
-    }
-    if (!takeoff_instant) {
-      takeoff_instant = ParabolaInstant(series, contact, fit, a - search + 1,
-                                        fit_frames.front() + search - 1, true, options);
-    }
-    if (!landing_instant) {
-      landing_instant = ParabolaInstant(series, contact, fit, fit_frames.back() - search + 1,
+    if (noisy) {
+      takeoff_instant = ParabolaInstant(series, contact, first_fit, a - search + 1,
+                                        first_fitted + search - 1, true, options);
+      landing_instant = ParabolaInstant(series, contact, last_fit, last_fitted - search + 1,
                                         b + search - 1, false, options);
+    } else {
+      takeoff_instant = FeetInstant(series, contact, first_fit, a, true, options);
+      landing_instant = FeetInstant(series, contact, last_fit, b, false, options);
     }
     jump.takeoff_method =
         takeoff_instant ? InstantMethod::kFlightParabola : InstantMethod::kThresholdCrossing;
@@ -270,13 +461,13 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
     const int lower = std::max(a - search, previous_landing + 1);
     double takeoff_time = takeoff_instant ? *takeoff_instant
                                           : ThresholdInstant(series, contact, a - search,
-                                                             fit_frames.front(), true, options);
+                                                             first_air, true, options);
     takeoff_time = std::clamp(takeoff_time, series.samples[std::max(lower, 0)].time_s,
-                              series.samples[fit_frames.front()].time_s);
+                              series.samples[first_fitted].time_s);
     double landing_time = landing_instant ? *landing_instant
-                                          : ThresholdInstant(series, contact, fit_frames.back(),
+                                          : ThresholdInstant(series, contact, last_air,
                                                              b + search, false, options);
-    landing_time = std::clamp(landing_time, series.samples[fit_frames.back()].time_s,
+    landing_time = std::clamp(landing_time, series.samples[last_fitted].time_s,
                               series.samples[std::min(b + search, num_frames - 1)].time_s);
     jump.takeoff_time_s = takeoff_time;
     jump.landing_time_s = landing_time;
@@ -292,25 +483,59 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
         break;
     }
     jump.landing_frame = b;
-    for (int k = fit_frames.back(); k < num_frames; ++k) {
+    for (int k = last_fitted; k < num_frames; ++k) {
       if (series.samples[k].time_s >= landing_time - kTimeEpsilonS) {
         jump.landing_frame = k;
         break;
       }
     }
 
-    // Kinematics from the fit.
-    jump.takeoff_velocity_mps = fit.VelocityAt(takeoff_time);
+    // Hand supports: their sub-frame instants from the arcs either side.
+    for (size_t i = 0; i < supports.size(); ++i) {
+      HandSupport& support = supports[i];
+      const int before = arcs[i].frames.back();
+      const int after = arcs[i + 1].frames.front();
+      const double down = HandsInstant(series, contact, arcs[i].fit, support.first_frame, false,
+                                       options)
+                              .value_or(0.5 * (series.samples[before].time_s +
+                                               series.samples[support.first_frame].time_s));
+      const double up = HandsInstant(series, contact, arcs[i + 1].fit, support.last_frame, true,
+                                     options)
+                            .value_or(0.5 * (series.samples[support.last_frame].time_s +
+                                             series.samples[after].time_s));
+      support.down_time_s = std::clamp(down, series.samples[before].time_s,
+                                       series.samples[support.last_frame].time_s);
+      support.up_time_s = std::clamp(up, support.down_time_s, series.samples[after].time_s);
+    }
+    jump.hand_supports = supports;
+
+    // Kinematics from the fits: take-off from the first arc, landing from the last.
+    jump.takeoff_velocity_mps = first_fit.VelocityAt(takeoff_time);
     jump.takeoff_speed_mps = jump.takeoff_velocity_mps.norm();
     const double horizontal_speed = jump.takeoff_velocity_mps.head<2>().norm();
     jump.takeoff_angle_rad = std::atan2(jump.takeoff_velocity_mps.z(), horizontal_speed);
-    jump.takeoff_com_in_world = fit.PositionAt(takeoff_time);
-    jump.landing_com_in_world = fit.PositionAt(landing_time);
+    jump.takeoff_com_in_world = first_fit.PositionAt(takeoff_time);
+    jump.landing_com_in_world = last_fit.PositionAt(landing_time);
     const double vz = jump.takeoff_velocity_mps.z();
     jump.height_m = vz > 0.0 ? vz * vz / (2.0 * g) : 0.0;
     jump.com_peak_height_m = jump.takeoff_com_in_world.z() + jump.height_m;
+    for (size_t i = 1; i < arcs.size(); ++i) {  // later arcs, and the COM on the hands
+      const BallisticFit& fit = arcs[i].fit;
+      const double from = supports[i - 1].up_time_s;
+      const double to = i + 1 < arcs.size() ? supports[i].down_time_s : landing_time;
+      const double apex = std::clamp(fit.ApexTime(), from, to);
+      jump.com_peak_height_m = std::max(jump.com_peak_height_m, fit.PositionAt(apex).z());
+    }
+    for (const HandSupport& support : supports) {
+      for (int k = support.first_frame; k <= support.last_frame; ++k) {
+        if (series.samples[k].valid) {
+          jump.com_peak_height_m =
+              std::max(jump.com_peak_height_m, series.samples[k].com_in_world.z());
+        }
+      }
+    }
     jump.height_from_flight_time_m = g * jump.flight_time_s * jump.flight_time_s / 8.0;
-    jump.distance_m = horizontal_speed * jump.flight_time_s;
+    jump.distance_m = (jump.landing_com_in_world - jump.takeoff_com_in_world).head<2>().norm();
 
     // Lost frames, rotation, split, base of support.
     for (int k = jump.takeoff_frame; k <= jump.landing_frame; ++k) {

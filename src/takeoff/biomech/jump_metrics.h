@@ -6,19 +6,25 @@
 // docs/biomechanics.md.
 //
 // A flight is a run of frames without foot contact (lost frames inside it
-// bridge it) between two frames with contact. Its centre-of-mass samples
-// are fitted with a ballistic trajectory (ballistic.h) over the frames that
-// are clearly airborne (feet above the contact threshold). The sub-frame
-// take-off instant is where the fitted trajectory had risen, since leaving
-// the floor, by the foot clearance seen at the first airborne frames (the
-// feet move with the body in the first instants of flight): for each such
-// frame j with clearance c_j the instant t solves z(t) = z(t_j) − c_j on the
-// rising branch, and the median over frames is kept. The landing instant is
-// the mirror image on the falling branch. When no frame qualifies, the
-// instant is interpolated where the foot clearance crosses
-// `liftoff_min_clearance_m` between the last contact and first airborne
-// frame. takeoff_frame is then the last frame at or before the take-off
-// instant and landing_frame the first frame at or after the landing instant.
+// bridge it) between two frames with contact: one jump, from the feet
+// leaving the floor to the feet touching it again (formats.md). Where the
+// hands support the body inside it (a flic-flac), the flight is two or more
+// ballistic arcs, each fitted on its own (ballistic.h) over its frames that
+// are clearly airborne; the take-off is measured on the first arc and the
+// landing on the last.
+//
+// Sub-frame instants come from the kink in a foot keypoint's height where
+// it leaves the floor: on the floor it follows its support (height and
+// slope at the last contact frame), in the air the fitted COM plus the
+// keypoint's offset from it at the first airborne frame; the take-off is
+// where the two branches cross, for the lower keypoint of each foot on the
+// floor, the later of the two feet (KinkInstant in jump_metrics.cc,
+// docs/biomechanics.md). The landing is the mirror image, the earlier foot.
+// When no foot gives a crossing, the instant is interpolated where the foot
+// clearance crosses `liftoff_min_clearance_m`. takeoff_frame is then the
+// last frame at or before the take-off instant and landing_frame the first
+// frame at or after the landing instant. Hand supports get their instants
+// the same way from the wrists.
 
 #include <Eigen/Core>
 #include <vector>
@@ -41,13 +47,20 @@ struct JumpMetricsOptions {
   double min_flight_time_s = 0.1;              // shorter flights are not jumps (noise); >= 0
   int min_flight_frames = 3;                   // valid airborne frames needed for the fit; >= 2
   double liftoff_min_clearance_m = 0.025;      // foot clearance that proves a foot is off; > 0
-  double liftoff_max_clearance_m = 0.15;       // beyond it the feet no longer move with the COM
+  double liftoff_max_clearance_m = 0.15;       // noisy poses: beyond it the feet no longer move with the COM
   int instant_search_frames = 3;  // frames searched either side of the contact edge; >= 1
-  // Degree of the extrapolation of each foot point's height relative to the
-  // fitted COM back to the floor (ExtrapolatedInstant, docs/biomechanics.md);
-  // -1: only the rigid-feet rule. In [-1, 2].
-  int instant_extrapolation_order = 0;
+  // A keypoint within this of its support line (its height and slope on the
+  // floor carried over one frame) is still on its support; >= 0.
+  double support_tolerance_m = 0.003;
   void Check() const;             // throws InvalidOptions naming the field
+};
+
+// The hands on the floor inside a flight (a flic-flac's support).
+struct HandSupport {
+  int first_frame = -1;      // first frame with a hand down
+  int last_frame = -1;       // last frame with a hand down
+  double down_time_s = 0.0;  // sub-frame instant the first hand touches
+  double up_time_s = 0.0;    // sub-frame instant the last hand leaves
 };
 
 // One jump. Frames are indices into the series; times in seconds of the
@@ -77,8 +90,10 @@ struct JumpMetrics {
   Eigen::Vector3d takeoff_com_in_world =
       Eigen::Vector3d::Zero();  // fitted COM at take-off (h0 = z)
   Eigen::Vector3d landing_com_in_world = Eigen::Vector3d::Zero();  // fitted COM at landing (h1 = z)
-  BallisticFit flight_fit;                                         // the fitted trajectory
-  int num_fit_frames = 0;                                          // frames the fit used
+  BallisticFit flight_fit;    // the fitted trajectory of the (first) arc: the take-off's
+  BallisticFit landing_fit;   // that of the last arc (the same as flight_fit but on the hands)
+  std::vector<HandSupport> hand_supports;  // in time order; empty for a jump of one arc
+  int num_fit_frames = 0;                  // airborne frames the arcs hold
   int num_lost_flight_frames = 0;     // lost frames in [takeoff_frame, landing_frame]
   bool rests_on_lost_frames = false;  // num_lost_flight_frames > 0: read with care
   InstantMethod takeoff_method = InstantMethod::kFlightParabola;  // how takeoff_time_s was found

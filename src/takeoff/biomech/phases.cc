@@ -115,6 +115,10 @@ PhaseLabels LabelPhases(const BodySeries& series, const FootContactSeries& conta
     }
     for (int f = jump.takeoff_frame + 1; f < jump.landing_frame; ++f) {
       labels.phases[f] = valid[f] ? Phase::kFlight : Phase::kOther;
+      for (const HandSupport& support : jump.hand_supports) {
+        const double t = series.samples[f].time_s;
+        if (t >= support.down_time_s && t < support.up_time_s) labels.phases[f] = Phase::kOther;
+      }
     }
     previous_landing = jump.landing_frame;
   }

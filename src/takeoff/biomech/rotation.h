@@ -18,6 +18,8 @@
 // is to the athlete's left (+w, right-handed about the upward trunk axis).
 // The decomposition is singular at tilt = ±90°, which human saltos avoid.
 
+#include <optional>
+
 #include "takeoff/motion/body_sample.h"
 
 namespace takeoff {
@@ -48,6 +50,13 @@ struct FlightRotation {
 
 // Measures the somersault and twist between the first and last usable frame
 // of [first_frame, last_frame]; frames without an orientation are skipped.
-FlightRotation MeasureFlightRotation(const BodySeries& series, int first_frame, int last_frame);
+// With `start_time_s` / `end_time_s` (the sub-frame take-off and landing
+// instants, just outside the airborne frames), the angles are carried from
+// the first and last used frames to those instants at the rate between the
+// two nearest used frames (the angular velocity is nearly constant over a
+// fraction of a frame in flight).
+FlightRotation MeasureFlightRotation(const BodySeries& series, int first_frame, int last_frame,
+                                     std::optional<double> start_time_s = std::nullopt,
+                                     std::optional<double> end_time_s = std::nullopt);
 
 }  // namespace takeoff
