@@ -71,12 +71,17 @@ void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* option
       {"min_region_fraction", &options->min_region_fraction},
       {"max_hole_fraction", &options->max_hole_fraction},
       {"fragment_margin", &options->fragment_margin},
+      {"shadow_piece_share", &options->shadow_piece_share},
   };
   for (const Field& field : fields) {
     if (name == field.name) {
       *field.value = value;
       return;
     }
+  }
+  if (name == "reclaim_shadow_pieces") {
+    options->reclaim_shadow_pieces = value != 0.0f;
+    return;
   }
   if (name == "refine_outline") {
     options->refine_outline = value != 0.0f;

@@ -164,6 +164,68 @@ TEST(EvidenceExtractor, ShadowsOnTheFloorAreNotForeground) {
   EXPECT_GT(Iou(evidence.silhouette, truth), 0.85);
 }
 
+TEST(EvidenceExtractor, DarkClothingOfTheBackgroundsHueIsNotShadow) {
+  // Shorts that are the wall darkened to 50 % pass the shadow test pixel by
+  // pixel; lying between the torso and the legs (the sides of the body
+  // still join them), they are athlete. (Shorts as wide as the body would
+  // cut it in two: the legs then join as a piece only when near enough.)
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(11);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  cv::Mat frame = scene.clone();
+  const cv::Mat truth = DrawPerson(&frame, cv::Rect(70, 20, 16, 60));
+  const cv::Rect shorts(72, 45, 12, 10);
+  scene(shorts).convertTo(frame(shorts), CV_8UC3, 0.5);
+  Evidence evidence;
+  extractor.Compute(AddNoise(frame, rng), &evidence);
+  EXPECT_GT(cv::countNonZero(evidence.silhouette(shorts)), shorts.area() * 9 / 10);
+  EXPECT_GT(Iou(evidence.silhouette, truth), 0.9);
+  // Without the reclaiming, the shorts are lost (the test above is not vacuous).
+  EvidenceOptions options;
+  options.reclaim_shadow_pieces = false;
+  EvidenceExtractor plain(LearnEmpty(scene, rng), options);
+  plain.Compute(AddNoise(frame, rng), &evidence);
+  EXPECT_LT(cv::countNonZero(evidence.silhouette(shorts)), shorts.area() / 2);
+}
+
+TEST(EvidenceExtractor, PersonInPiecesIsOneAthlete) {
+  // A torso of the wall's colour leaves head-and-shoulders and legs, each
+  // below a person's size and a pixel apart; together they are the athlete.
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(12);
+  cv::Mat frame = scene.clone();
+  const cv::Mat upper = DrawPerson(&frame, cv::Rect(70, 20, 8, 14));
+  cv::Mat lower(kSize, CV_8UC1, cv::Scalar(0));
+  cv::rectangle(lower, cv::Rect(70, 35, 8, 16), cv::Scalar(255), -1);
+  frame.setTo(cv::Scalar(40, 30, 200), lower);
+  EvidenceOptions options;
+  options.person_fraction = 0.01f;  // 192 px: each piece (< 130 px) is smaller
+  EvidenceExtractor pieces(LearnEmpty(scene, rng), options);
+  Evidence evidence;
+  pieces.Compute(AddNoise(frame, rng), &evidence);
+  ASSERT_FALSE(evidence.status.no_person);
+  EXPECT_EQ(evidence.status.people, 1);
+  EXPECT_GT(Iou(evidence.silhouette, upper | lower), 0.8);
+}
+
+TEST(EvidenceExtractor, FollowsTheAthleteWhenSomeoneLargerWalksIn) {
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(13);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  Evidence evidence;
+  for (int i = 0; i < 12; ++i) {
+    cv::Mat frame = scene.clone();
+    const cv::Mat athlete = DrawPerson(&frame, cv::Rect(30, 40 - (i % 4), 8, 30));
+    // From frame 4 a person ten times larger walks in from the right: the
+    // athlete is then below a fifth of the largest region, which no longer
+    // counts as a person, but stays the one followed.
+    if (i >= 4) DrawPerson(&frame, cv::Rect(150 - 6 * (i - 4), 15, 24, 90), cv::Scalar(200, 40, 30));
+    extractor.Compute(AddNoise(frame, rng), &evidence);
+    ASSERT_FALSE(evidence.status.no_person) << "frame " << i;
+    EXPECT_GT(Iou(evidence.silhouette, athlete), 0.8) << "frame " << i;
+  }
+}
+
 TEST(EvidenceExtractor, SeveralPeopleAreReported) {
   const cv::Mat scene = MakeBackground(kSize);
   cv::RNG rng(7);

@@ -243,6 +243,8 @@ void EvidenceOptions::Check() const {
               person_relative, "0 < person_relative <= 1");
   CheckOption(max_hole_fraction >= 0.0f && max_hole_fraction <= 1.0f, "max_hole_fraction",
               max_hole_fraction, "0 <= max_hole_fraction <= 1");
+  CheckOption(shadow_piece_share > 0.0f && shadow_piece_share <= 1.0f, "shadow_piece_share",
+              shadow_piece_share, "0 < shadow_piece_share <= 1");
   CheckOption(fragment_margin >= 0.0f, "fragment_margin", fragment_margin, "fragment_margin >= 0");
   CheckOption(max_camera_shift_px > 0.0f, "max_camera_shift_px", max_camera_shift_px,
               "max_camera_shift_px > 0");
@@ -339,6 +341,7 @@ void EvidenceExtractor::ForegroundScores(float gain, Evidence* evidence) {
     float* prob = evidence->foreground.ptr<float>(y);
     uint8_t* strong = strong_.ptr<uint8_t>(y);
     uint8_t* weak = weak_.ptr<uint8_t>(y);
+    uint8_t* shadow = shadow_.ptr<uint8_t>(y);
     for (int x = 0; x < cols; ++x) {
       float d2 = contrast[x];
       if (d2 > weak2) {
@@ -364,6 +367,7 @@ void EvidenceExtractor::ForegroundScores(float gain, Evidence* evidence) {
           if (a > 0.0f && r2 < chroma2) d2 = r2;
         }
       }
+      shadow[x] = contrast[x] > weak2 && d2 <= weak2 && levels[x] > weak_levels2 ? 255 : 0;
       // Background: chi-square with 3 degrees of freedom; the foreground is
       // flat in colour, with the prior folded into weak_sigmas (p = 0.5 there).
       const float t = 0.5f * (d2 - weak2);
@@ -642,6 +646,56 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
     }
   }
 
+  if (area > 0 && options_.reclaim_shadow_pieces) {
+    // Dark clothing of the background's hue passes the shadow test, but a
+    // cast shadow meets the athlete at one end only (where it touches the
+    // ground), while dark shorts or trousers lie between athlete pixels. A
+    // piece of "shadow" next to the athlete of whose outline at least
+    // shadow_piece_share borders the athlete is athlete.
+    const cv::Rect all(0, 0, cols, rows);
+    const int margin = std::max(x1 - x0 + 1, y1 - y0 + 1) / 4;
+    const cv::Rect roi =
+        cv::Rect(x0 - margin, y0 - margin, x1 - x0 + 1 + 2 * margin, y1 - y0 + 1 + 2 * margin) & all;
+    const float share = options_.shadow_piece_share;
+    cv::Mat shadow_labels = labels_(roi);
+    const int pieces = Label(shadow_(roi), 4, &shadow_labels);
+    // keep_ per piece: [borders the athlete, borders the background].
+    keep_.assign(static_cast<size_t>(2 * pieces), 0);
+    for (int y = 0; y < roi.height; ++y) {
+      const int* lab = shadow_labels.ptr<int>(y);
+      for (int x = 0; x < roi.width; ++x) {
+        const int l = lab[x];
+        if (l == 0) continue;
+        const int gx = x + roi.x, gy = y + roi.y;
+        const int nx[4] = {gx - 1, gx + 1, gx, gx};
+        const int ny[4] = {gy, gy, gy - 1, gy + 1};
+        for (int k = 0; k < 4; ++k) {
+          if (nx[k] < 0 || ny[k] < 0 || nx[k] >= cols || ny[k] >= rows) continue;
+          if (shadow_.ptr<uint8_t>(ny[k])[nx[k]] != 0) continue;
+          ++keep_[2 * l + (silhouette.ptr<uint8_t>(ny[k])[nx[k]] != 0 ? 0 : 1)];
+        }
+      }
+    }
+    for (int y = 0; y < roi.height; ++y) {
+      const int* lab = shadow_labels.ptr<int>(y);
+      uint8_t* out = silhouette.ptr<uint8_t>(y + roi.y) + roi.x;
+      for (int x = 0; x < roi.width; ++x) {
+        const int l = lab[x];
+        if (l == 0 || keep_[2 * l] == 0 ||
+            static_cast<float>(keep_[2 * l]) <
+                share * static_cast<float>(keep_[2 * l] + keep_[2 * l + 1])) {
+          continue;
+        }
+        out[x] = 255;
+        ++area;
+        x0 = std::min(x0, x + roi.x);
+        x1 = std::max(x1, x + roi.x);
+        y0 = std::min(y0, y + roi.y);
+        y1 = std::max(y1, y + roi.y);
+      }
+    }
+  }
+
   if (area > 0 && options_.refine_outline) {
     const cv::Rect box(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
     for (int pass = 0; pass < kRefinePasses; ++pass) RefineOutline(bgr, box, &silhouette);
@@ -875,6 +929,7 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
   Ensure(&weak_, size, CV_8UC1);
   Ensure(&inverse_, size, CV_8UC1);
   Ensure(&core_, size, CV_8UC1);
+  Ensure(&shadow_, size, CV_8UC1);
   row_levels_.resize(static_cast<size_t>(size.width));
   for (cv::Mat& plane : planes_) Ensure(&plane, size, CV_8UC1);
   for (cv::Mat& plane : float_planes_) Ensure(&plane, size, CV_32FC1);

@@ -96,6 +96,9 @@ struct EvidenceOptions {
   float min_changed_fraction = 0.3f; // ... when at least this share of pixels differs, [0, 1]
   float max_brightness_change = 0.15f;  // |ratio - 1| above this flags a lighting change, > 0
   bool compensate_gain = true;       // scale the background by the brightness ratio
+  bool reclaim_shadow_pieces = true;  // a shadow piece whose outline borders the athlete
+  float shadow_piece_share = 0.5f;     // ... for at least this share is athlete (dark clothing
+                                       // of the background's hue), (0, 1]
   bool refine_outline = true;        // reclassify the outline's mixed pixels by the nearer colour
                                      // (athlete nearby or background): coverage >= 1/2
   float update_rate = 0.0f;          // live cameras: blend rate of background pixels, [0, 1)
@@ -145,6 +148,7 @@ class EvidenceExtractor {
   cv::Mat window_;
   cv::Mat strong_;      // CV_8UC1 seeds
   cv::Mat weak_;        // CV_8UC1 candidates
+  cv::Mat shadow_;      // CV_8UC1 pixels that differ but passed the shadow test
   cv::Mat labels_;      // CV_32SC1
   cv::Mat stats_;
   cv::Mat previous_;    // previous silhouette
