@@ -205,9 +205,11 @@ std::optional<double> KinkInstant(const BodySeries& series, const BallisticFit& 
       e = before;
       continue;
     }
-    if (moved > 0) return fallback;
-    moved = -1;
-    e = before;
+    // Well above: the flight branch does not hold back to e (the body
+    // changed shape or turned faster than the spin says); e rested on the
+    // floor, so the instant is no earlier than it.
+    if (moved == 0) return te;
+    return fallback;
   }
   return fallback;
 }
@@ -232,7 +234,7 @@ std::optional<double> FeetInstant(const BodySeries& series, const FootContactSer
     int e = edge;
     const int dir = rising ? 1 : -1;
     const Keypoint keypoint = kFootKeypoints[lower];
-    for (int m = 0; !rising && m < options.instant_search_frames; ++m) {
+    for (int m = 0; m < options.instant_search_frames; ++m) {
       const int next = e + dir;
       if (next < 0 || next >= series.size() || !series.samples[next].valid) break;
       if (std::abs(series.samples[next].at(keypoint).z() - series.samples[e].at(keypoint).z()) >
