@@ -3,7 +3,10 @@
 // pipeline::AnalyzePoses() and compares the jumps and phases it finds with
 // the truth's (eval::EvaluateClip()). Verifies the biomechanics independently
 // of the tracker. Prints one row per clip (the worst of its jumps), then the
-// mean and the max of |error| over all truth jumps, and the issue's floors.
+// mean and the max of |error| over all truth jumps, and the issue's floors
+// (on the mean; the max is shown too). Two phase columns: "phase fr", the
+// phases analysis.json carries (the recognizer's), and "bm phase fr",
+// biomech's own LabelPhases() with the recognizer off.
 //
 // Usage: biomech_accuracy DEVSET_DIR [--skill-from-truth]   (e.g. out/devset)
 // A missed truth jump, or a missed phase boundary, is counted and printed.
@@ -50,8 +53,14 @@ constexpr Column kColumns[] = {
     {"twist deg", "twist_deg", 1.0, false, 2.0},
     {"split deg", "max_split_deg", 1.0, false, 1.0},
     {"phase fr", nullptr, 1.0, false, 1.0},
+    {"bm phase fr", nullptr, 1.0, false, 1.0},
 };
 constexpr int kNumColumns = static_cast<int>(std::size(kColumns));
+// The two phase columns: the phases analysis.json carries (the recognizer's,
+// on biomech's take-off and landing frames), and biomech's own LabelPhases()
+// (the recognizer off).
+constexpr int kRecognizerPhaseColumn = kNumColumns - 2;
+constexpr int kBiomechPhaseColumn = kNumColumns - 1;
 
 int MetricIndex(const char* name) {
   for (int i = 0; i < takeoff::eval::kNumJumpMetrics; ++i) {
@@ -114,6 +123,9 @@ int main(int argc, char** argv) {
     double total_ms = 0;
     const takeoff::eval::EvalOptions eval_options;
     const takeoff::pipeline::PoseAnalysisOptions options;
+    takeoff::pipeline::PoseAnalysisOptions biomech_options;
+    biomech_options.recognize_skills = false;
+    int num_own_boundaries = 0, num_own_boundaries_found = 0;
     for (const fs::path& clip : clips) {
       const takeoff::io::AnalysisFile truth =
           takeoff::eval::ReadTruthFile((clip / takeoff::eval::kTruthFileName).string());
@@ -146,8 +158,19 @@ int main(int argc, char** argv) {
         ++num_boundaries;
         if (!b.error_frames) continue;
         ++num_boundaries_found;
-        row.Add(kNumColumns - 1, static_cast<double>(*b.error_frames));
-        all.Add(kNumColumns - 1, static_cast<double>(*b.error_frames));
+        row.Add(kRecognizerPhaseColumn, static_cast<double>(*b.error_frames));
+        all.Add(kRecognizerPhaseColumn, static_cast<double>(*b.error_frames));
+      }
+      const takeoff::pipeline::PoseAnalysis own =
+          takeoff::pipeline::AnalyzePoses(truth, biomech_options);
+      const takeoff::eval::ClipEval own_eval =
+          takeoff::eval::EvaluateClip(truth, own.analysis, eval_options, clip.filename());
+      for (const takeoff::eval::PhaseBoundaryEval& b : own_eval.phase_boundaries) {
+        ++num_own_boundaries;
+        if (!b.error_frames) continue;
+        ++num_own_boundaries_found;
+        row.Add(kBiomechPhaseColumn, static_cast<double>(*b.error_frames));
+        all.Add(kBiomechPhaseColumn, static_cast<double>(*b.error_frames));
       }
       char jumps[32];
       std::snprintf(jumps, sizeof(jumps), "%d/%d", eval.num_matched_jumps, eval.num_truth_jumps);
@@ -162,16 +185,24 @@ int main(int argc, char** argv) {
     for (int c = 0; c < kNumColumns; ++c) PrintCell(all.Max(c));
     std::printf("\n%-26s %6s", "floor (issue 7)", "");
     for (int c = 0; c < kNumColumns; ++c) std::printf(" %10.3f", kColumns[c].floor);
-    std::printf("\n%-26s %6s", "max within floor", "");
+    std::printf("\n%-26s %6s", "mean within floor", "");
     int misses = 0;
     for (int c = 0; c < kNumColumns; ++c) {
-      const std::optional<double> max = all.Max(c);
-      const bool ok = max && *max <= kColumns[c].floor;
+      const std::optional<double> mean = all.Mean(c);
+      const bool ok = mean && *mean <= kColumns[c].floor;
       misses += ok ? 0 : 1;
       std::printf(" %10s", ok ? "yes" : "NO");
     }
-    std::printf("\njumps found %d/%d, phase boundaries found %d/%d, columns over floor %d\n",
-                num_matched, num_truth_jumps, num_boundaries_found, num_boundaries, misses);
+    std::printf("\n%-26s %6s", "max within floor", "");
+    for (int c = 0; c < kNumColumns; ++c) {
+      const std::optional<double> max = all.Max(c);
+      std::printf(" %10s", max && *max <= kColumns[c].floor ? "yes" : "NO");
+    }
+    std::printf(
+        "\njumps found %d/%d, phase boundaries found %d/%d (biomech's own %d/%d), "
+        "columns whose mean is over the floor %d\n",
+        num_matched, num_truth_jumps, num_boundaries_found, num_boundaries,
+        num_own_boundaries_found, num_own_boundaries, misses);
     return 0;
   } catch (const takeoff::Error& e) {
     std::fprintf(stderr, "biomech_accuracy: %s\n", e.what());
