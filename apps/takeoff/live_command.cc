@@ -106,12 +106,14 @@ bool HaveDisplay() {
 std::string JumpLine(const pipeline::LiveJump& live) {
   const io::JumpRecord& j = live.jump;
   char line[320];
-  std::snprintf(line, sizeof(line),
-                "jump %d: %s, height %.2f m, take-off %.0f\xC2\xB0, speed %.2f m/s, flight %.2f s "
-                "(take-off at %.2f s, frame %lld)",
-                live.number, std::string(io::SkillName(j.skill)).c_str(), j.height_m,
-                j.takeoff_angle_deg, j.takeoff_speed_mps, j.flight_time_s, j.takeoff_time_s,
-                static_cast<long long>(j.takeoff_frame));
+  std::snprintf(
+      line, sizeof(line),
+      "jump %d: %s, height %.2f m, take-off %.0f\xC2\xB0, speed %.2f m/s, flight %.2f s "
+      "(take-off at %.2f s, frame %lld; told %.2f s after landing)",
+      live.number, std::string(io::SkillName(j.skill)).c_str(), j.height_m, j.takeoff_angle_deg,
+      j.takeoff_speed_mps, j.flight_time_s, j.takeoff_time_s,
+      static_cast<long long>(j.takeoff_frame),
+      static_cast<double>(live.announced_at_frame - j.landing_frame) / live.analysis.video.fps);
   std::string text = line;
   if (j.num_lost_flight_frames && *j.num_lost_flight_frames > 0) {
     text += "; rests on " + std::to_string(*j.num_lost_flight_frames) + " lost frame(s)";

@@ -98,14 +98,15 @@ struct Announced {
   double height_m = 0;
   double angle_deg = 0;
   long long takeoff_frame = 0;
+  double told_after_landing_s = 0;  // stream time from the landing to the announcement
 };
 std::vector<Announced> AnnouncedJumps(const std::string& out) {
   std::vector<Announced> jumps;
   const std::regex line(
-      R"(jump (\d+): [a-z_]+, height (-?[0-9.]+) m, take-off (-?[0-9]+)\S*, .*frame (\d+)\))");
+      R"(jump (\d+): [a-z_]+, height (-?[0-9.]+) m, take-off (-?[0-9]+)\S*, .*frame (\d+); told ([0-9.]+) s after landing\))");
   for (std::sregex_iterator it(out.begin(), out.end(), line), end; it != end; ++it) {
-    jumps.push_back(
-        {std::stoi((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), std::stoll((*it)[4])});
+    jumps.push_back({std::stoi((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]),
+                     std::stoll((*it)[4]), std::stod((*it)[5])});
   }
   return jumps;
 }
@@ -150,6 +151,14 @@ TEST(LiveCommand, AnnouncesAndLogsTheJumpOfGivenPoses) {
   // biomech from the truth poses: mean errors 1.8 cm and 1.3 degrees over the dev set (README).
   EXPECT_NEAR(jumps[0].height_m, truth.jumps[0].height_m, 0.03) << run.out;
   EXPECT_NEAR(jumps[0].angle_deg, truth.jumps[0].takeoff_angle_deg, 2.0) << run.out;
+  // As it lands, not at the end of the clip: once 0.5 s have passed after the
+  // landing, at the next analysis of the window (every 0.25 s).
+  EXPECT_GE(jumps[0].told_after_landing_s, 0.5 - 1e-9) << run.out;
+  EXPECT_LE(jumps[0].told_after_landing_s, 0.5 + 0.25 + 0.04) << run.out;
+  EXPECT_LT(jumps[0].takeoff_frame + 1.5 * truth.video.fps,
+            static_cast<double>(truth.frames.size()))
+      << "the clip ends too soon after the jump to tell an announcement on landing from one at the "
+         "end";
   // Logged once, as announced.
   const report::HistoryDb history(db, report::HistoryDb::Mode::kExisting);
   const std::vector<report::HistoryJump> logged = history.Jumps(std::string("Ann"), std::nullopt);
