@@ -18,9 +18,10 @@
 // background by a factor in [shadow_min_ratio, shadow_max_ratio] whose colour
 // is the background's scaled by that factor (same chromaticity, to within the
 // noise) is a cast shadow, not athlete. Strong pixels seed the silhouette and
-// weak ones extend it (hysteresis); small specks are dropped, the athlete's
-// region is chosen (the largest, or the one that overlaps the previous
-// frame's silhouette), fragments next to it are kept, the outline's mixed
+// weak ones extend it (hysteresis); small specks are dropped; regions are
+// grouped (a person in pieces), the athlete's group is chosen (the one
+// followed from the previous frames, else the largest), pieces of "shadow"
+// bordered mostly by the athlete are put back (dark clothing), the outline's mixed
 // pixels are kept only when nearer in colour to the athlete nearby than to
 // the background (coverage >= 1/2), and holes are filled. Distances are exact
 // Euclidean. docs/vision.md has the details and the measured figures.
