@@ -18,6 +18,8 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <map>
+#include <tuple>
 #include <optional>
 #include <string>
 #include <vector>
@@ -126,6 +128,7 @@ int main(int argc, char** argv) {
     takeoff::pipeline::PoseAnalysisOptions biomech_options;
     biomech_options.recognize_skills = false;
     int num_own_boundaries = 0, num_own_boundaries_found = 0;
+    std::map<std::string, std::tuple<int, int, double, double>> own_by_transition;
     for (const fs::path& clip : clips) {
       const takeoff::io::AnalysisFile truth =
           takeoff::eval::ReadTruthFile((clip / takeoff::eval::kTruthFileName).string());
@@ -166,6 +169,15 @@ int main(int argc, char** argv) {
       const takeoff::eval::ClipEval own_eval =
           takeoff::eval::EvaluateClip(truth, own.analysis, eval_options, clip.filename());
       for (const takeoff::eval::PhaseBoundaryEval& b : own_eval.phase_boundaries) {
+        const std::string name = std::string(takeoff::io::PhaseName(b.from)) + "->" +
+                                 std::string(takeoff::io::PhaseName(b.to));
+        auto& [count, found, sum, worst] = own_by_transition[name];
+        ++count;
+        if (b.error_frames) {
+          ++found;
+          sum += static_cast<double>(*b.error_frames);
+          worst = std::max(worst, static_cast<double>(*b.error_frames));
+        }
         ++num_own_boundaries;
         if (!b.error_frames) continue;
         ++num_own_boundaries_found;
@@ -203,6 +215,13 @@ int main(int argc, char** argv) {
         "columns whose mean is over the floor %d\n",
         num_matched, num_truth_jumps, num_boundaries_found, num_boundaries,
         num_own_boundaries_found, num_own_boundaries, misses);
+    std::printf("biomech's own phase boundaries (mean / max frames, found):");
+    for (const auto& [name, stats] : own_by_transition) {
+      const auto& [count, found, sum, worst] = stats;
+      std::printf(" %s %.2f / %.0f (%d/%d)", name.c_str(), found > 0 ? sum / found : 0.0, worst,
+                  found, count);
+    }
+    std::printf("\n");
     return 0;
   } catch (const takeoff::Error& e) {
     std::fprintf(stderr, "biomech_accuracy: %s\n", e.what());

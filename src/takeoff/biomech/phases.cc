@@ -33,6 +33,7 @@ void PhaseOptions::Check() const {
               "approach_speed_mps > 0");
   CheckOption(still_speed_mps > 0.0, "still_speed_mps", still_speed_mps, "still_speed_mps > 0");
   CheckOption(crouch_depth_m > 0.0, "crouch_depth_m", crouch_depth_m, "crouch_depth_m > 0");
+  CheckOption(rest_speed_mps > 0.0, "rest_speed_mps", rest_speed_mps, "rest_speed_mps > 0");
   CheckOption(max_crouch_time_s > 0.0, "max_crouch_time_s", max_crouch_time_s,
               "max_crouch_time_s > 0");
   CheckOption(max_landing_time_s > 0.0, "max_landing_time_s", max_landing_time_s,
@@ -59,6 +60,7 @@ PhaseLabels LabelPhases(const BodySeries& series, const FootContactSeries& conta
   }
   const SignalDerivatives d = SavitzkyGolayFilter(options.smoothing).Apply(com, valid, series.fps);
   auto z = [&](int f) { return d.value(2, f); };
+  auto raw_z = [&](int f) { return series.samples[f].com_in_world.z(); };
   auto vz = [&](int f) { return d.first_valid[f] ? d.first(2, f) : 0.0; };
   auto horizontal_speed = [&](int f) {
     return d.first_valid[f] ? d.first.col(f).head<2>().norm() : 0.0;
@@ -77,6 +79,21 @@ PhaseLabels LabelPhases(const BodySeries& series, const FootContactSeries& conta
     labels.standing_com_height_m = heights[heights.size() / 2];
   }
   const double standing = labels.standing_com_height_m;
+  // Frame-to-frame COM speed while standing still is the poses' noise; when
+  // it is not well below rest_speed_mps, onsets come from the smoothed COM.
+  std::vector<double> still_speeds;
+  for (int f = 0; f + 1 < num_frames; ++f) {
+    if (!valid[f] || !valid[f + 1] || !contact.frames[f].valid || !contact.frames[f].any()) continue;
+    if (!d.first_valid[f] || d.first.col(f).norm() >= options.still_speed_mps) continue;
+    still_speeds.push_back(std::abs(raw_z(f + 1) - raw_z(f)) * series.fps);
+  }
+  double noise_speed = 0.0;
+  if (!still_speeds.empty()) {
+    std::nth_element(still_speeds.begin(), still_speeds.begin() + still_speeds.size() / 2,
+                     still_speeds.end());
+    noise_speed = still_speeds[still_speeds.size() / 2] / 0.6745;  // robust std
+  }
+  const bool noisy = 3.0 * noise_speed > options.rest_speed_mps;
 
   // Contact frames: stand or approach.
   for (int f = 0; f < num_frames; ++f) {
@@ -101,10 +118,14 @@ PhaseLabels LabelPhases(const BodySeries& series, const FootContactSeries& conta
     int start = std::min(lowest + 1, jump.takeoff_frame);
     const bool low = valid[lowest] && z(lowest) < standing - options.crouch_depth_m;
     if (low) {
+      // The countermovement starts where the COM starts descending: walk
+      // back from the lowest point while the raw COM still descends faster
+      // than rest_speed_mps towards the next frame.
       start = lowest;
       while (start - 1 >= earliest && valid[start - 1] &&
-             (z(start - 1) < standing - options.crouch_depth_m ||
-              vz(start - 1) < -options.still_speed_mps)) {
+             (noisy ? z(start - 1) < standing - options.crouch_depth_m ||
+                          vz(start - 1) < -options.still_speed_mps
+                    : (raw_z(start - 1) - raw_z(start)) * series.fps > options.rest_speed_mps)) {
         --start;
       }
     }
@@ -127,6 +148,9 @@ PhaseLabels LabelPhases(const BodySeries& series, const FootContactSeries& conta
     const int limit =
         std::min({j + 1 < jumps->size() ? (*jumps)[j + 1].start_frame - 1 : num_frames - 1,
                   jump.landing_frame + max_landing_frames, num_frames - 1});
+    // The landing ends when the COM, past its lowest point, has come to
+    // rest: the first frame from which the raw COM moves slower than
+    // rest_speed_mps vertically is standing again.
     int end = jump.landing_frame;
     bool passed_lowest = false;
     for (int f = jump.landing_frame; f <= limit; ++f) {
@@ -134,12 +158,16 @@ PhaseLabels LabelPhases(const BodySeries& series, const FootContactSeries& conta
         end = f;
         continue;
       }
-      if (passed_lowest && f > jump.landing_frame && std::abs(vz(f)) < options.still_speed_mps &&
+      const bool next_valid = f + 1 < num_frames && valid[f + 1];
+      const double rise_mps = next_valid ? (raw_z(f + 1) - raw_z(f)) * series.fps : 0.0;
+      const bool at_rest = noisy ? std::abs(vz(f)) < options.still_speed_mps
+                                 : next_valid && std::abs(rise_mps) < options.rest_speed_mps;
+      if (passed_lowest && f > jump.landing_frame && at_rest &&
           z(f) >= standing - options.crouch_depth_m) {
-        break;  // settled: this frame is standing again
+        break;  // at rest: this frame is standing again
       }
       end = f;
-      if (!passed_lowest) passed_lowest = vz(f) >= 0.0;
+      if (!passed_lowest) passed_lowest = noisy ? vz(f) >= 0.0 : next_valid && rise_mps > 0.0;
     }
     jump.end_frame = end;
     for (int f = jump.landing_frame; f <= end; ++f) {

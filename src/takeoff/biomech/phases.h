@@ -5,12 +5,13 @@
 //   flight    frames strictly between a jump's takeoff_frame and landing_frame
 //   takeoff   the push: after the lowest COM point before take-off, up to and
 //             including takeoff_frame
-//   crouch    the run-up to that lowest point while the COM is lowering or
-//             held more than `crouch_depth_m` below standing height
-//   landing   from landing_frame until the COM has stopped descending, after
-//             its lowest point, and is back within `crouch_depth_m` of
-//             standing height and slower than `still_speed_mps` vertically
-//             (or the next jump begins, or `max_landing_time_s` passes)
+//   crouch    the countermovement down to that lowest point (when it dips
+//             more than `crouch_depth_m` below standing height): from where
+//             the COM starts descending (faster than `rest_speed_mps`)
+//   landing   from landing_frame until the COM, past its lowest point and
+//             back within `crouch_depth_m` of standing height, comes to rest
+//             (slower than `rest_speed_mps` vertically; or the next jump
+//             begins, or `max_landing_time_s` passes)
 //   approach  any other frame with a foot down and horizontal COM speed
 //             above `approach_speed_mps`
 //   stand     any other frame with a foot down
@@ -39,6 +40,9 @@ struct PhaseOptions {
   double approach_speed_mps = 0.6;  // horizontal COM speed that makes contact an approach; > 0
   double still_speed_mps = 0.15;    // vertical COM speed below which the COM is still; > 0
   double crouch_depth_m = 0.04;     // COM this far below standing height is low; > 0
+  // The COM moving slower than this vertically between two frames is at
+  // rest (crouch onset, end of landing); above the poses' noise / frame; > 0.
+  double rest_speed_mps = 0.02;
   double max_crouch_time_s = 2.0;   // longest crouch + push searched before take-off; > 0
   double max_landing_time_s = 2.0;  // longest landing; > 0
   SavitzkyGolayFilter::Options smoothing = {.half_window = 3, .polynomial_order = 2};  // COM
