@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -273,6 +274,117 @@ TEST(MeasureJumps, RejectsBadOptions) {
   EXPECT_THROW(MeasureJumps(MakeSyntheticSeries({}).series, FootContactSeries{}, {}),
                InvalidOptions);
   EXPECT_NO_THROW(AnalyzeJumps(empty, {}));
+}
+
+}  // namespace
+}  // namespace takeoff
+
+namespace takeoff {
+namespace {
+
+TEST(MeasureJumps, AClipWithoutFlightGivesNoJump) {
+  // Stand, crouch and push up to just before take-off, then the same frames
+  // backwards: a squat whose feet never leave the floor.
+  const auto synthetic = MakeSyntheticSeries({});
+  const int last = synthetic.truth[0].takeoff_frame - 2;
+  BodySeries series;
+  series.fps = synthetic.series.fps;
+  for (int f = 0; f <= last; ++f) series.samples.push_back(synthetic.series.samples[f]);
+  for (int f = last - 1; f >= 0; --f) series.samples.push_back(synthetic.series.samples[f]);
+  for (int k = 0; k < series.size(); ++k) series.samples[k].time_s = k / series.fps;
+  const JumpAnalysis analysis = Analyze(series);
+  EXPECT_TRUE(analysis.success);
+  EXPECT_TRUE(analysis.jumps.empty()) << analysis.message;
+  for (const Phase phase : analysis.phases.phases) EXPECT_NE(phase, Phase::kFlight);
+}
+
+// A flic-flac in miniature: take-off, a first ballistic arc, 0.15 s on the
+// hands (wrists planted 15 cm up, the COM still), a second arc with another
+// velocity, landing. Feet rise with a smoothstep after take-off and are back
+// in their standing offset before touch-down, so both instants are kinks.
+TEST(MeasureJumps, HandSupportSplitsTheFlightIntoTwoArcsOfOneJump) {
+  constexpr double kFps = 60.0;
+  const auto tmpl = testing::StandingTemplate();
+  const double t0 = 0.5, arc1 = 0.35, support = 0.15;
+  const Eigen::Vector3d v1(0.5, 0.0, 3.0), v2(-0.8, 0.0, 2.2);
+  const Eigen::Vector3d com0(0.0, 3.0, 1.0);
+  const Eigen::Vector3d com1 = com0 + v1 * arc1 - Eigen::Vector3d(0, 0, 0.5 * testing::kG * arc1 * arc1);
+  const double t1 = t0 + arc1, t2 = t1 + support;
+  // Second arc lands when its COM is back at 1.0 m.
+  const double dz = com1.z() - com0.z();
+  const double arc2 = (v2.z() + std::sqrt(v2.z() * v2.z() + 2 * testing::kG * dz)) / testing::kG;
+  const double t3 = t2 + arc2;
+  const Eigen::Vector3d com3 =
+      com1 + v2 * arc2 - Eigen::Vector3d(0, 0, 0.5 * testing::kG * arc2 * arc2);
+  const Eigen::Vector2d hands_xy = com1.head<2>() + Eigen::Vector2d(0.2, 0.0);
+  auto smooth = [](double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * (3 - 2 * u);
+  };
+  BodySeries series;
+  series.fps = kFps;
+  const int frames = static_cast<int>((t3 + 0.6) * kFps);
+  for (int k = 0; k < frames; ++k) {
+    const double t = k / kFps;
+    BodySample s;
+    s.time_s = t;
+    s.valid = true;
+    Eigen::Vector3d com = t < t0 ? com0 : com3;
+    double lift = 0.0;  // feet drawn up in the air
+    bool on_hands = false;
+    if (t >= t0 && t < t1) {
+      const double tau = t - t0;
+      com = com0 + v1 * tau - Eigen::Vector3d(0, 0, 0.5 * testing::kG * tau * tau);
+      lift = 0.4 * smooth(tau / 0.15);
+    } else if (t >= t1 && t < t2) {
+      com = com1;
+      lift = 0.4;
+      on_hands = true;
+    } else if (t >= t2 && t < t3) {
+      const double tau = t - t2;
+      com = com1 + v2 * tau - Eigen::Vector3d(0, 0, 0.5 * testing::kG * tau * tau);
+      lift = 0.4 * (1.0 - smooth((tau - (arc2 - 0.2)) / 0.1));
+    }
+    for (int i = 0; i < kNumKeypoints; ++i) {
+      s.keypoints_in_world[i] = com + tmpl[i];
+      if (testing::IsFoot(i)) s.keypoints_in_world[i].z() += lift;
+    }
+    if (on_hands) {
+      for (const Keypoint w : {Keypoint::kLeftWrist, Keypoint::kRightWrist}) {
+        const double side = w == Keypoint::kLeftWrist ? 0.2 : -0.2;
+        s.keypoints_in_world[static_cast<int>(w)] =
+            Eigen::Vector3d(hands_xy.x(), hands_xy.y() + side, 0.15);
+      }
+    }
+    s.com_in_world = com;
+    series.samples.push_back(s);
+  }
+  const JumpAnalysis analysis = Analyze(series);
+  ASSERT_EQ(analysis.jumps.size(), 1u) << analysis.message;
+  const JumpMetrics& m = analysis.jumps[0];
+  ASSERT_EQ(m.hand_supports.size(), 1u);
+  EXPECT_NEAR(m.takeoff_time_s, t0, 0.05 / kFps);
+  EXPECT_NEAR(m.landing_time_s, t3, 0.05 / kFps);
+  EXPECT_LT((m.takeoff_velocity_mps - v1).norm(), 1e-3);
+  EXPECT_NEAR(m.height_m, v1.z() * v1.z() / (2 * testing::kG), 1e-3);
+  EXPECT_NEAR(m.distance_m, (com3 - com0).head<2>().norm(), 1e-3);
+  // The wrists jump to and from the floor here (no motion to find a kink
+  // in), so the hand instants are known to a frame: between the last frame
+  // of one state and the first of the next.
+  EXPECT_GE(m.hand_supports[0].down_time_s, t1 - 1.0 / kFps - 1e-9);
+  EXPECT_LE(m.hand_supports[0].down_time_s, t1 + 1.0 / kFps + 1e-9);
+  EXPECT_GE(m.hand_supports[0].up_time_s, t2 - 1.0 / kFps - 1e-9);
+  EXPECT_LE(m.hand_supports[0].up_time_s, t2 + 1e-9);
+  for (int k = 0; k < series.size(); ++k) {
+    const double t = k / kFps;
+    if (t > t1 + 1.0 / kFps && t < t2 - 1.0 / kFps) {
+      EXPECT_EQ(analysis.phases.phases[k], Phase::kOther) << k;
+    }
+    if ((t > t0 + 1.0 / kFps && t < t1 - 1.0 / kFps) ||
+        (t > t2 + 1.0 / kFps && t < t3 - 1.0 / kFps)) {
+      EXPECT_EQ(analysis.phases.phases[k], Phase::kFlight) << k;
+    }
+  }
 }
 
 }  // namespace
