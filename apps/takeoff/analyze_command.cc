@@ -62,21 +62,14 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
     options.keypoints = keypoint_file.get();
   }
   std::unique_ptr<pipeline::DetectorCue> detector;
-  std::string cue_name = flags.cue;
-  if (cue_name == "auto") {
-    // The detector when its model is installed (scripts/setup_models.sh).
-    const bool installed = std::filesystem::exists(cue::DefaultModelDir() / "movenet-lightning.onnx");
-    cue_name = keypoint_file ? "none" : installed ? "movenet-lightning" : "none";
-    if (!installed && !keypoint_file && !global.quiet) {
-      std::fprintf(stderr, "takeoff analyze: no keypoint model in %s (scripts/setup_models.sh installs it); "
-                   "tracking without the learned cue\n", cue::DefaultModelDir().c_str());
+  if (keypoint_file) {
+    if (flags.cue != "auto" && flags.cue != "none") {
+      throw UsageError("--cue and --keypoints-file exclude each other");
     }
-  }
-  if (cue_name != "none") {
-    if (keypoint_file) throw UsageError("--cue and --keypoints-file exclude each other");
-    pipeline::DetectorCueOptions cue;
-    cue.detector.model = cue_name == "movenet-thunder" ? cue::MovenetModel::kThunder : cue::MovenetModel::kLightning;
-    detector = std::make_unique<pipeline::DetectorCue>(cue);
+  } else {
+    std::string note;
+    detector = pipeline::MakeDetectorCue(flags.cue, &note);
+    if (!note.empty() && !global.quiet) std::fprintf(stderr, "takeoff analyze: %s\n", note.c_str());
     options.keypoints = detector.get();
   }
   // The cue narrows the search: half the particles track as well

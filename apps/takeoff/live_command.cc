@@ -24,6 +24,7 @@
 #include "takeoff/io/camera_file.h"
 #include "takeoff/io/names.h"
 #include "takeoff/io/video_sink.h"
+#include "takeoff/pipeline/detector_cue.h"
 #include "takeoff/pipeline/live_analysis.h"
 #include "takeoff/report/history.h"
 
@@ -49,6 +50,7 @@ struct LiveFlags {
   std::string sex = "female";
   int threads = 0;
   int particles = 0;  // 0: default
+  std::string cue = "auto";
   uint64_t seed = 1;
   std::string athlete_name = "athlete";
   std::string db;  // "": report::DefaultHistoryPath()
@@ -140,6 +142,12 @@ int RunLiveCommand(const LiveFlags& flags, const GlobalFlags& global) {
   options.realtime = flags.realtime;
   options.tracker.filter.num_threads = flags.threads;
   options.tracker.filter.seed = flags.seed;
+  std::string note;
+  std::unique_ptr<pipeline::DetectorCue> detector = pipeline::MakeDetectorCue(flags.cue, &note);
+  if (!note.empty()) std::fprintf(stderr, "takeoff live: %s\n", note.c_str());
+  options.keypoints = detector.get();
+  // With the cue half the particles track as well (as in `takeoff analyze`).
+  if (detector) options.tracker.filter.num_particles = 60;
   if (flags.particles != 0) options.tracker.filter.num_particles = flags.particles;
   options.Check();
   if (flags.athlete_name.empty()) throw UsageError("--athlete-name must not be empty");
@@ -281,7 +289,11 @@ Subcommand AddLiveCommand(CLI::App& parent, const GlobalFlags& global) {
   app->add_option("--sex", flags->sex, "female or male (anthropometric tables; default female)");
   app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 256));
-  app->add_option("--particles", flags->particles, "Particles per hypothesis (default 120)")
+  app->add_option("--cue", flags->cue,
+                  "Learned keypoint detector inside the tracker: auto (movenet-lightning when installed), "
+                  "none, movenet-lightning or movenet-thunder")
+      ->check(CLI::IsMember({"auto", "none", "movenet-lightning", "movenet-thunder"}));
+  app->add_option("--particles", flags->particles, "Particles per hypothesis (default 60 with a keypoint cue, 120 without)")
       ->check(CLI::Range(8, 100000));
   app->add_option("--seed", flags->seed, "Random seed of the particle filter");
   app->add_option("--athlete-name", flags->athlete_name, "The athlete's name (history)");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "takeoff/core/error.h"
 #include "takeoff/cue/crop.h"
@@ -104,6 +105,38 @@ bool DetectorCue::Detect(int64_t /*index*/, const cv::Mat& image, const cv::Rect
   last_ = &detector_.Detect(image, crop);
   CandidatesFromHeads(detector_, *last_, options_, out);
   return !out->empty();
+}
+
+std::unique_ptr<DetectorCue> MakeDetectorCue(const std::string& name, std::string* note) {
+  std::string chosen = name;
+  if (chosen == "auto") {
+    const std::filesystem::path dir = cue::DefaultModelDir();
+    const bool installed = std::filesystem::exists(dir / "movenet-lightning.onnx");
+    chosen = installed ? "movenet-lightning" : "none";
+    if (!installed && note != nullptr) {
+      *note = "no keypoint model in " + dir.string() +
+              " (scripts/setup_models.sh installs it); tracking without the learned cue";
+    }
+  }
+  if (chosen == "none") return nullptr;
+  DetectorCueOptions options;
+  if (chosen == "movenet-lightning") {
+    options.detector.model = cue::MovenetModel::kLightning;
+  } else if (chosen == "movenet-thunder") {
+    options.detector.model = cue::MovenetModel::kThunder;
+  } else {
+    throw UsageError("--cue: expected auto, none, movenet-lightning or movenet-thunder, got '" + name + "'");
+  }
+  return std::make_unique<DetectorCue>(options);
+}
+
+cv::Rect CueHint(const vision::Evidence& evidence, const track::Tracker* tracker) {
+  cv::Rect box = evidence.status.no_person ? cv::Rect() : evidence.status.athlete_box;
+  if (tracker != nullptr) {
+    const cv::Rect expected = tracker->ExpectedBox();
+    if (expected.area() > 0) box = (box & expected).area() > 0 ? (box & expected) : expected;
+  }
+  return box;
 }
 
 }  // namespace takeoff::pipeline

@@ -8,9 +8,12 @@
 // (the other leg, a second person), each refined by the offset head.
 
 #include <memory>
+#include <string>
 
 #include "takeoff/cue/keypoint_detector.h"
 #include "takeoff/track/keypoint_evidence.h"
+#include "takeoff/track/tracker.h"
+#include "takeoff/vision/evidence.h"
 
 namespace takeoff::pipeline {
 
@@ -38,5 +41,16 @@ class DetectorCue : public track::KeypointSource {
   cue::KeypointDetector detector_;
   const cue::Detection* last_ = nullptr;
 };
+
+// The cue a `--cue` flag names: "none" (nullptr), "movenet-lightning",
+// "movenet-thunder", or "auto": lightning when its model is installed
+// (scripts/setup_models.sh), else none, with a one-line `*note` saying so.
+// Throws UsageError for another name, InputError when a named model is missing.
+std::unique_ptr<DetectorCue> MakeDetectorCue(const std::string& name, std::string* note);
+
+// Where the detector should look in a frame: its silhouette box, kept to
+// the tracker's expected box when there is one (another person merged into
+// the silhouette does not drag the crop away). Empty when neither is known.
+cv::Rect CueHint(const vision::Evidence& evidence, const track::Tracker* tracker);
 
 }  // namespace takeoff::pipeline

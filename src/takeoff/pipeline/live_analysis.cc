@@ -12,6 +12,7 @@
 
 #include "takeoff/body/mass_model.h"
 #include "takeoff/core/error.h"
+#include "takeoff/pipeline/detector_cue.h"
 #include "takeoff/track/body_outline.h"
 #include "takeoff/track/camera_setup.h"
 #include "takeoff/track/frame_record.h"
@@ -194,6 +195,7 @@ class LiveSession {
   std::unique_ptr<vision::BackgroundLearner> learner_;
   std::unique_ptr<vision::EvidenceExtractor> extractor_;
   vision::Evidence evidence_;
+  track::KeypointEvidence keypoints_;
 
   std::optional<Setup> setup_;
   std::unique_ptr<Skeleton> skeleton_;
@@ -469,7 +471,10 @@ LiveSummary LiveSession::Run() {
         if (setup_) StartTracker();
       }
       if (tracker_) {
-        tracker_->Push(stamp.index, evidence_, &finished_);
+        const bool detected =
+            options_.keypoints != nullptr &&
+            options_.keypoints->Detect(stamp.index, held.image, CueHint(evidence_, tracker_.get()), &keypoints_);
+        tracker_->Push(stamp.index, evidence_, &finished_, detected ? &keypoints_ : nullptr);
       } else {
         track::TrackedFrame t;
         t.frame = stamp.index;

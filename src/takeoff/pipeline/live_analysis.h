@@ -64,6 +64,9 @@ struct LiveAnalysisOptions {
   // measure the rest of the live path (window analysis, announcing,
   // logging, drawing) apart from the tracker. Not owned; null = track.
   const io::AnalysisFile* poses = nullptr;
+  // A keypoint detector run on every tracked frame before the tracker (the
+  // cue term, detector_cue.h); nullptr = none. Not owned.
+  track::KeypointSource* keypoints = nullptr;
   double learn_s = 1.0;  // seconds at the start learned as the empty scene, > 0
   // Replays only: learn the background from the whole file first (one pass,
   // as `takeoff analyze` does) instead of from its first seconds, for

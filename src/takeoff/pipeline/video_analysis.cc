@@ -15,6 +15,7 @@
 #include "takeoff/core/progress.h"
 #include "takeoff/io/video_source.h"
 #include "takeoff/pipeline/detection_ahead.h"
+#include "takeoff/pipeline/detector_cue.h"
 #include "takeoff/track/camera_setup.h"
 #include "takeoff/track/frame_record.h"
 #include "takeoff/track/initialise.h"
@@ -172,17 +173,7 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
     }
     return true;
   };
-  // Where the detector should look in `slot`'s frame: its silhouette, kept
-  // to the tracker's expectation when there is one (another person merged
-  // into the silhouette does not drag the crop away).
-  auto hint = [&](const Slot& slot) {
-    cv::Rect box = slot.evidence.status.no_person ? cv::Rect() : slot.evidence.status.athlete_box;
-    if (tracker) {
-      const cv::Rect expected = tracker->ExpectedBox();
-      if (expected.area() > 0) box = box.area() > 0 && (box & expected).area() > 0 ? (box & expected) : expected;
-    }
-    return box;
-  };
+  auto hint = [&](const Slot& slot) { return CueHint(slot.evidence, tracker.get()); };
   bool have = read(&slots[0]);
   if (have && ahead) ahead->Start(slots[0].stamp.index, &slots[0].frame, hint(slots[0]), &slots[0].keypoints);
   for (int current = 0; have; current = 1 - current) {
