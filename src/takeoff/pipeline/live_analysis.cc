@@ -12,6 +12,7 @@
 
 #include "takeoff/body/mass_model.h"
 #include "takeoff/core/error.h"
+#include "takeoff/pipeline/athlete_setup.h"
 #include "takeoff/pipeline/detector_cue.h"
 #include "takeoff/track/body_outline.h"
 #include "takeoff/track/camera_setup.h"
@@ -107,53 +108,6 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-// The athlete and the camera, once a whole upright silhouette is seen: the
-// same rules as AnalyzeVideo's setup (video_analysis.cc).
-struct Setup {
-  Athlete athlete;
-  Camera camera;
-  io::CameraFile camera_file;
-  bool camera_estimated = false;
-  bool stature_measured = false;
-};
-
-std::optional<Setup> SetupFrom(const vision::Evidence& evidence, const LiveAnalysisOptions& options,
-                               int width, int height) {
-  const vision::FrameStatus& status = evidence.status;
-  if (status.no_person || status.cut_by_border ||
-      status.athlete_box.height < options.tracker.min_height_px) {
-    return std::nullopt;
-  }
-  Setup setup;
-  setup.athlete = Athlete::Default(options.sex);
-  if (options.mass_kg) setup.athlete.mass = *options.mass_kg;
-  const CameraIntrinsics intrinsics = options.camera ? track::IntrinsicsOf(*options.camera)
-                                                     : track::DefaultIntrinsics(width, height);
-  if (options.camera && options.camera->pose) {
-    setup.camera = Camera(intrinsics, track::PoseOf(*options.camera));
-    if (options.stature_m) {
-      setup.athlete.stature = *options.stature_m;
-    } else if (const auto measured = track::StatureFromBox(setup.camera, status.athlete_box)) {
-      setup.athlete.stature = std::clamp(*measured, 1.0, 2.2);
-      setup.stature_measured = true;
-    }
-  } else {
-    if (options.stature_m) setup.athlete.stature = *options.stature_m;
-    const auto pose =
-        track::CameraPoseFromBox(intrinsics, status.athlete_box, setup.athlete.stature);
-    if (!pose) return std::nullopt;
-    setup.camera = Camera(intrinsics, *pose);
-    setup.camera_estimated = true;
-  }
-  if (!options.mass_kg) {
-    const Athlete reference = Athlete::Default(options.sex);
-    setup.athlete.mass = reference.mass * std::pow(setup.athlete.stature / reference.stature, 2);
-  }
-  setup.camera_file = track::CameraFileOf(
-      setup.camera.intrinsics(), CameraPoseFromWorldFromCamera(setup.camera.world_from_camera()));
-  return setup;
-}
-
 // A frame read but not drawn yet (the tracker holds it until it is final).
 struct HeldFrame {
   int64_t frame = -1;
@@ -197,7 +151,7 @@ class LiveSession {
   vision::Evidence evidence_;
   track::KeypointEvidence keypoints_;
 
-  std::optional<Setup> setup_;
+  std::optional<AthleteSetup> setup_;
   std::unique_ptr<Skeleton> skeleton_;
   std::unique_ptr<MassModel> masses_;
   std::unique_ptr<track::PoseScorer> scorer_;
@@ -250,7 +204,7 @@ void LiveSession::StartTracker() {
 void LiveSession::UsePosesFile() {
   const io::AnalysisFile& file = *options_.poses;
   if (!file.camera.pose) throw InputError("the poses file has no camera pose");
-  Setup setup;
+  AthleteSetup setup;
   setup.camera = track::CameraOf(file.camera);
   setup.camera_file = file.camera;
   setup.athlete = Athlete::Default(file.athlete.sex == io::Sex::kMale ? Sex::kMale : Sex::kFemale);
@@ -467,7 +421,8 @@ LiveSummary LiveSession::Run() {
     } else {
       extractor_->Compute(held.image, &evidence_);
       if (!tracker_) {
-        setup_ = SetupFrom(evidence_, options_, width_, height_);
+        setup_ = AthleteSetupFrom(evidence_, {options_.camera, options_.stature_m, options_.mass_kg, options_.sex,
+                                              options_.tracker.min_height_px, cv::Size(width_, height_)});
         if (setup_) StartTracker();
       }
       if (tracker_) {

@@ -14,6 +14,7 @@
 #include "takeoff/core/error.h"
 #include "takeoff/core/progress.h"
 #include "takeoff/io/video_source.h"
+#include "takeoff/pipeline/athlete_setup.h"
 #include "takeoff/pipeline/detection_ahead.h"
 #include "takeoff/pipeline/detector_cue.h"
 #include "takeoff/track/camera_setup.h"
@@ -56,52 +57,6 @@ vision::BackgroundModel Background(const std::string& video, const VideoAnalysis
   return learner.Learn();
 }
 
-// The athlete and the camera, once a whole upright silhouette is seen.
-struct Setup {
-  Athlete athlete;
-  Camera camera;
-  io::CameraFile camera_file;
-  bool camera_estimated = false;
-  bool stature_measured = false;
-};
-
-std::optional<Setup> SetupFrom(const vision::Evidence& evidence, const VideoAnalysisOptions& options,
-                               const io::VideoProperties& properties) {
-  const vision::FrameStatus& status = evidence.status;
-  if (status.no_person || status.cut_by_border || status.athlete_box.height < options.tracker.min_height_px) {
-    return std::nullopt;
-  }
-  Setup setup;
-  setup.athlete = Athlete::Default(options.sex);
-  if (options.mass_kg) setup.athlete.mass = *options.mass_kg;
-  const CameraIntrinsics intrinsics = options.camera ? track::IntrinsicsOf(*options.camera)
-                                                     : track::DefaultIntrinsics(properties.width, properties.height);
-  if (options.camera && options.camera->pose) {
-    setup.camera = Camera(intrinsics, track::PoseOf(*options.camera));
-    if (options.stature_m) {
-      setup.athlete.stature = *options.stature_m;
-    } else if (const auto measured = track::StatureFromBox(setup.camera, status.athlete_box)) {
-      // The silhouette reaches a little past the vertex and the soles; clamp to adults and children.
-      setup.athlete.stature = std::clamp(*measured, 1.0, 2.2);
-      setup.stature_measured = true;
-    }
-  } else {
-    if (options.stature_m) setup.athlete.stature = *options.stature_m;
-    const auto pose = track::CameraPoseFromBox(intrinsics, status.athlete_box, setup.athlete.stature);
-    if (!pose) return std::nullopt;
-    setup.camera = Camera(intrinsics, *pose);
-    setup.camera_estimated = true;
-  }
-  if (!options.mass_kg) {
-    // Default mass scaled with the stature squared (a constant body-mass index).
-    const Athlete reference = Athlete::Default(options.sex);
-    setup.athlete.mass = reference.mass * std::pow(setup.athlete.stature / reference.stature, 2);
-  }
-  setup.camera_file = track::CameraFileOf(setup.camera.intrinsics(),
-                                          CameraPoseFromWorldFromCamera(setup.camera.world_from_camera()));
-  return setup;
-}
-
 // Replaces the silhouette of `evidence` by silhouettes_dir/NNNN.png and
 // recomputes what depends on it (distance transform, box, presence).
 void UseGivenSilhouette(const std::string& dir, int64_t frame, vision::Evidence* evidence) {
@@ -131,7 +86,7 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
 
   const auto tracking_start = Clock::now();
   vision::EvidenceExtractor extractor(background, options.evidence);
-  std::optional<Setup> setup;
+  std::optional<AthleteSetup> setup;
   std::unique_ptr<Skeleton> skeleton;
   std::unique_ptr<MassModel> masses;
   std::unique_ptr<track::PoseScorer> scorer;
@@ -162,6 +117,8 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
     bool detected = false;
   };
   std::array<Slot, 2> slots;
+  const AthleteSetupInput setup_input{options.camera,  options.stature_m, options.mass_kg, options.sex,
+                                      options.tracker.min_height_px, cv::Size(properties.width, properties.height)};
   std::optional<DetectionAhead> ahead;
   if (options.keypoints != nullptr) ahead.emplace(options.keypoints);
   // Reads and prepares the next frame into `slot`; false at the end.
@@ -181,7 +138,7 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
     if (ahead) slot.detected = ahead->Wait();
     Slot& next = slots[1 - current];
     const bool have_next = read(&next);
-    if (!tracker) setup = SetupFrom(slot.evidence, options, properties);
+    if (!tracker) setup = AthleteSetupFrom(slot.evidence, setup_input);
     if (setup && !tracker) {
       skeleton = std::make_unique<Skeleton>(DefaultDimensions(setup->athlete));
       masses = std::make_unique<MassModel>(setup->athlete, *skeleton);
