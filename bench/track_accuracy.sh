@@ -51,7 +51,7 @@ SILHOUETTES=0 analyze_all "$out/cue-off" --cue none
 
 echo
 echo "== detector alone (MoveNet lightning, its own following crop; 12 COCO keypoints) =="
-cue_bench=$(dirname "$bin")/../../bench/cue_accuracy
+cue_bench=${CUE_BENCH:-$(dirname "$bin")/../../bench/cue_accuracy}
 if [[ -x $cue_bench ]]; then "$cue_bench" "$devset" --model lightning | grep -E '^(all|salto)'; else echo "  ($cue_bench not built)"; fi
 
 if [[ ${TRUE_SILHOUETTES:-0} == 1 ]]; then
