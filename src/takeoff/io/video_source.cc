@@ -113,7 +113,9 @@ class CameraSource final : public VideoSource {
  public:
   CameraSource(const std::string& spec, int index, const VideoSourceOptions& options)
       : VideoSource(spec), retries_(options.camera_retries) {
-    if (!capture_.open(index, cv::CAP_ANY) || !capture_.isOpened()) {
+    // Video4Linux, the webcams' and capture cards' interface: CAP_ANY would
+    // also probe gphoto2 (still cameras over USB), which is slow and leaks.
+    if (!capture_.open(index, cv::CAP_V4L2) || !capture_.isOpened()) {
       throw InputError("cannot open camera " + std::to_string(index) +
                        ": no such device or it is busy");
     }
