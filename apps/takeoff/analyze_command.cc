@@ -57,16 +57,15 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
   options.background_path = flags.background;
   options.silhouettes_dir = flags.silhouettes;
   std::unique_ptr<pipeline::KeypointFileSource> keypoint_file;
+  if (!flags.keypoints_file.empty() && flags.cue != "auto" && flags.cue != "none") {
+    throw UsageError("--cue and --keypoints-file exclude each other");
+  }
   if (!flags.keypoints_file.empty()) {
     keypoint_file = std::make_unique<pipeline::KeypointFileSource>(flags.keypoints_file);
     options.keypoints = keypoint_file.get();
   }
   std::unique_ptr<pipeline::DetectorCue> detector;
-  if (keypoint_file) {
-    if (flags.cue != "auto" && flags.cue != "none") {
-      throw UsageError("--cue and --keypoints-file exclude each other");
-    }
-  } else {
+  if (!keypoint_file) {
     std::string note;
     detector = pipeline::MakeDetectorCue(flags.cue, &note);
     if (!note.empty() && !global.quiet) std::fprintf(stderr, "takeoff analyze: %s\n", note.c_str());

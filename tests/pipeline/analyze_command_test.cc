@@ -109,11 +109,21 @@ TEST(AnalyzeCommand, AnEmptySceneIsAClearErrorAndWritesNothing) {
 TEST(AnalyzeCommand, BadFlagsAreUsageErrors) {
   TempDir dir;
   for (const char* flags : {"--athlete-height -1", "--athlete-height abc", "--particles 2",
-                                   "--sex robot", "--threads -3"}) {
+                                   "--sex robot", "--threads -3", "--cue bogus", "--cue-weight -1",
+                                   "--cue movenet-lightning --keypoints-file k.json"}) {
     const ProgramRun run = Takeoff(dir, "analyze x.mp4 --out " + Quote(dir.File("out")) + " " + std::string(flags));
     EXPECT_EQ(run.exit_code, 2) << flags << ": " << run.err;
     EXPECT_EQ(Lines(run.err), 1) << flags << ": " << run.err;
   }
+}
+
+TEST(AnalyzeCommand, AMissingKeypointsFileIsBadInput) {
+  TempDir dir;
+  const ProgramRun run = Takeoff(dir, "analyze x.mp4 --out " + Quote(dir.File("out")) + " --keypoints-file " +
+                                          Quote(dir.File("none.json")));
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_EQ(Lines(run.err), 1) << run.err;
+  EXPECT_NE(run.err.find("none.json"), std::string::npos) << run.err;
 }
 
 TEST(AnalyzeCommand, AMissingVideoIsBadInput) {

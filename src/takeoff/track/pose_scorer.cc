@@ -351,8 +351,9 @@ void PoseScorer::CueResiduals(const SegmentPoses& world_from_segment, const Keyp
   if (keypoints == nullptr || options_.cue_weight <= 0) return;
   const float sigma = std::max(options_.cue_sigma_px, keypoints->cell_px);
   std::array<std::optional<Eigen::Vector2d>, kNumCueJoints> pixels;
+  // Every joint's projection: a pair's crossed scoring needs a side the
+  // detector did not see.
   for (int j = 0; j < kNumCueJoints; ++j) {
-    if (keypoints->count[j] == 0) continue;
     const CueJointPoint& point = cue_points_[j];
     pixels[j] = camera_.Project(world_from_segment[static_cast<int>(point.segment)] * point.in_segment);
   }
