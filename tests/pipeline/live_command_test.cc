@@ -307,7 +307,7 @@ TEST(LiveCommand, AMissingVideoIsOneLineAndBadInput) {
 TEST(LiveCommand, BadFlagsAreUsageErrors) {
   TempDir dir;
   for (const char* flags :
-       {"", "--camera 0 --video x.mp4", "--video x.mp4 --learn-s 0", "--video x.mp4 --sex robot",
+       {"", "--camera 0 --video x.mp4", "--video x.mp4 --learn-s 0", "--video x.mp4 --sex robot", "--video x.mp4 --cue bogus",
         "--video x.mp4 --particles 2", "--camera -1", "--video x.mp4 --bogus",
         "--camera 0 --learn-whole-video", "--video x.mp4 --learn-whole-video --background e.png"}) {
     const ProgramRun run = RunTakeoff(dir, "live --no-window --no-history " + std::string(flags));
