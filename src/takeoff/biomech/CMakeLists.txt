@@ -1,3 +1,4 @@
 takeoff_add_library(biomech
   SOURCES ballistic.cc contact.cc rotation.cc jump_metrics.cc phases.cc what_if.cc analysis.cc
-  PUBLIC_LINK takeoff::motion)
+    body_inertia.cc flight_dynamics.cc
+  PUBLIC_LINK takeoff::motion takeoff::body)

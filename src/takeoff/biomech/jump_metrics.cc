@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <string>
@@ -327,6 +328,59 @@ double SplitAngle(const BodySample& sample) {
   return std::atan2(left.cross(right).norm(), left.dot(right));
 }
 
+// Sets the honest-number flags of a measured jump (JumpMetricsOptions).
+void FlagLowConfidence(const BodySeries& series, const JumpMetricsOptions& options,
+                       JumpMetrics* jump) {
+  int lost = 0, unsure = 0;
+  for (int k = std::max(jump->takeoff_frame, 0);
+       k <= std::min(jump->landing_frame, series.size() - 1); ++k) {
+    const BodySample& s = series.samples[k];
+    if (!s.valid) {
+      ++lost;
+    } else if (s.confidence < options.min_frame_confidence) {
+      ++unsure;
+    } else {
+      continue;
+    }
+    jump->low_confidence_frames.push_back(k);
+  }
+  auto reason = [&](const std::string& text) { jump->low_confidence_reasons.push_back(text); };
+  char text[160];
+  if (lost > 0) {
+    std::snprintf(text, sizeof(text), "%d lost frame(s) between take-off and landing", lost);
+    reason(text);
+  }
+  if (unsure > 0) {
+    std::snprintf(text, sizeof(text), "%d frame(s) with tracking confidence below %.2f", unsure,
+                  options.min_frame_confidence);
+    reason(text);
+  }
+  const double residual =
+      std::max(jump->flight_fit.rms_residual_m, jump->landing_fit.rms_residual_m);
+  if (residual > options.max_fit_residual_m) {
+    std::snprintf(text, sizeof(text), "COM %.1f cm RMS off the ballistic fit (over %.1f cm)",
+                  100.0 * residual, 100.0 * options.max_fit_residual_m);
+    reason(text);
+  }
+  if (jump->takeoff_method == InstantMethod::kThresholdCrossing) {
+    reason("take-off instant from the clearance threshold, not the flight");
+  }
+  if (jump->landing_method == InstantMethod::kThresholdCrossing) {
+    reason("landing instant from the clearance threshold, not the flight");
+  }
+  const FlightDynamics& d = jump->dynamics;
+  constexpr double kMinSpreadKgM2ps = 0.5;  // below this the spread is noise on a still body
+  if (d.valid && d.angular_momentum_spread > kMinSpreadKgM2ps &&
+      d.angular_momentum_spread >
+          options.max_angular_momentum_spread * std::abs(d.somersault_angular_momentum)) {
+    std::snprintf(text, sizeof(text),
+                  "angular momentum varies by %.1f kg m2/s over the flight (of %.1f)",
+                  d.angular_momentum_spread, std::abs(d.somersault_angular_momentum));
+    reason(text);
+  }
+  jump->low_confidence = !jump->low_confidence_reasons.empty();
+}
+
 }  // namespace
 
 void JumpMetricsOptions::Check() const {
@@ -343,6 +397,13 @@ void JumpMetricsOptions::Check() const {
               "support_tolerance_m >= 0");
   CheckOption(instant_search_frames >= 1, "instant_search_frames", instant_search_frames,
               "instant_search_frames >= 1");
+  body.Check();
+  CheckOption(min_frame_confidence >= 0.0 && min_frame_confidence <= 1.0, "min_frame_confidence",
+              min_frame_confidence, "0 <= min_frame_confidence <= 1");
+  CheckOption(max_fit_residual_m > 0.0, "max_fit_residual_m", max_fit_residual_m,
+              "max_fit_residual_m > 0");
+  CheckOption(max_angular_momentum_spread > 0.0, "max_angular_momentum_spread",
+              max_angular_momentum_spread, "max_angular_momentum_spread > 0");
 }
 
 std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContactSeries& contact,
@@ -359,6 +420,7 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
     }
   }
   const double g = options.gravity_mps2;
+  const KeypointMassModel mass_model(options.body);
   // Single-frame kinks need keypoints steadier than the support tolerance;
   // noisier poses take the median over frames instead.
   const bool noisy = FootNoise(series, contact) > 0.5 * options.support_tolerance_m;
@@ -559,6 +621,8 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
         break;
       }
     }
+    jump.dynamics = AnalyzeFlightDynamics(series, jump, mass_model);
+    FlagLowConfidence(series, options, &jump);
     previous_landing = jump.landing_frame;
     jumps.push_back(jump);
   }

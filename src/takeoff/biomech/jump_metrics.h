@@ -29,8 +29,12 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include <string>
+
 #include "takeoff/biomech/ballistic.h"
+#include "takeoff/biomech/body_inertia.h"
 #include "takeoff/biomech/contact.h"
+#include "takeoff/biomech/flight_dynamics.h"
 #include "takeoff/motion/body_sample.h"
 
 namespace takeoff {
@@ -52,6 +56,17 @@ struct JumpMetricsOptions {
   // A keypoint within this of its support line (its height and slope on the
   // floor carried over one frame) is still on its support; >= 0.
   double support_tolerance_m = 0.003;
+  BodyInertiaOptions body;  // the athlete's mass and sex, for the rotation dynamics
+  // Honest numbers: a jump is flagged low_confidence when a frame it rests on
+  // ([takeoff_frame, landing_frame]) is lost or has a confidence below
+  // `min_frame_confidence`, when its COM lies further than
+  // `max_fit_residual_m` (RMS) from the ballistic fit, when a take-off or
+  // landing instant came from the threshold fallback, or when the angular
+  // momentum varies over the flight by more than
+  // `max_angular_momentum_spread` of its size (and more than 0.5 kg m²/s).
+  double min_frame_confidence = 0.5;         // in [0, 1]
+  double max_fit_residual_m = 0.03;          // > 0
+  double max_angular_momentum_spread = 0.25;  // > 0
   void Check() const;             // throws InvalidOptions naming the field
 };
 
@@ -98,6 +113,13 @@ struct JumpMetrics {
   bool rests_on_lost_frames = false;  // num_lost_flight_frames > 0: read with care
   InstantMethod takeoff_method = InstantMethod::kFlightParabola;  // how takeoff_time_s was found
   InstantMethod landing_method = InstantMethod::kFlightParabola;  // how landing_time_s was found
+  FlightDynamics dynamics;  // angular momentum, flight inertia, predicted somersault
+  // Honest numbers (JumpMetricsOptions): whether a metric rests on frames or
+  // fits that cannot be trusted, the frames concerned (lost or below the
+  // confidence floor, ascending) and one short reason per cause.
+  bool low_confidence = false;
+  std::vector<int> low_confidence_frames;
+  std::vector<std::string> low_confidence_reasons;
 };
 
 // Finds the flights in `series` and measures them, in time order.

@@ -72,6 +72,40 @@ std::string Format(const char* format, double a, double b, double c) {
   return buffer;
 }
 
+// Turns the sentence in `advice` (ending in a full stop) into one that also
+// says what the take-off's angular momentum gives and what the next half
+// turn needs.
+void AddRotationAdvice(const WhatIfAnalysis& analysis, std::string* advice) {
+  const NextHalfTurn& next = analysis.next_half_turn;
+  if (!next.valid || advice->empty()) return;
+  advice->pop_back();  // the full stop
+  const double turned_deg = std::abs(analysis.predicted_somersault_rad) * kDegPerRad;
+  const double tuck_deg =
+      std::abs(analysis.shape_somersault_rad[static_cast<int>(FlightShape::kTuck)]) * kDegPerRad;
+  char buffer[512];
+  std::snprintf(buffer, sizeof(buffer),
+                "; your take-off's angular momentum turns you %.0f° in the shape you showed "
+                "(%.0f° tucked), and %.0f° needs %.0f %% more of it",
+                turned_deg, tuck_deg, std::abs(next.target_rad) * kDegPerRad,
+                100.0 * next.angular_momentum_gain);
+  *advice += buffer;
+  if (next.shape && *next.shape != FlightShape::kTuck) {
+    *advice += std::string(", or a ") + FlightShapeName(*next.shape) + " shape";
+  } else if (next.shape) {
+    *advice += ", or a tight tuck";
+  }
+  if (next.angle_rad) {
+    std::snprintf(buffer, sizeof(buffer), ", or %.2f s in the air (a %.0f° take-off at this speed)",
+                  next.flight_time_s, *next.angle_rad * kDegPerRad);
+    *advice += buffer;
+  } else if (next.speed_mps) {
+    std::snprintf(buffer, sizeof(buffer), ", or %.2f s in the air (%.1f m/s at this angle)",
+                  next.flight_time_s, *next.speed_mps);
+    *advice += buffer;
+  }
+  *advice += ".";
+}
+
 }  // namespace
 
 JumpGoal GoalForSkill(std::string_view skill) {
@@ -83,8 +117,19 @@ JumpGoal GoalForSkill(std::string_view skill) {
 }
 
 TakeoffConditions TakeoffConditionsOf(const JumpMetrics& jump) {
-  return {jump.takeoff_speed_mps, jump.takeoff_angle_rad, jump.takeoff_com_in_world.z(),
-          jump.landing_com_in_world.z()};
+  TakeoffConditions c;
+  c.speed_mps = jump.takeoff_speed_mps;
+  c.angle_rad = jump.takeoff_angle_rad;
+  c.takeoff_height_m = jump.takeoff_com_in_world.z();
+  c.landing_height_m = jump.landing_com_in_world.z();
+  const FlightDynamics& d = jump.dynamics;
+  if (d.valid && d.mean_inverse_inertia > 0.0) {
+    c.rotation_known = true;
+    c.somersault_angular_momentum = d.somersault_angular_momentum;
+    c.mean_inverse_inertia = d.mean_inverse_inertia;
+    c.shape_inertia = d.shape_inertia;
+  }
+  return c;
 }
 
 FlightOutcome PredictFlight(double speed_mps, double angle_rad, double takeoff_height_m,
@@ -152,9 +197,64 @@ WhatIfAnalysis AnalyzeWhatIf(const TakeoffConditions& measured, JumpGoal goal,
   angles.erase(std::unique(angles.begin(), angles.end(),
                            [](double a, double b) { return std::abs(a - b) < 1e-9; }),
                angles.end());
+  // Somersault rate in the shape shown (0 without rotation).
+  const double rate = measured.rotation_known
+                          ? measured.somersault_angular_momentum * measured.mean_inverse_inertia
+                          : 0.0;
+  auto with_turn = [rate](FlightOutcome outcome) {
+    outcome.somersault_rad = rate * outcome.flight_time_s;
+    return outcome;
+  };
+  result.measured_outcome = with_turn(result.measured_outcome);
   for (const double angle : angles) {
-    result.same_speed.push_back(same_speed(angle));
-    result.with_tradeoff.push_back(with_tradeoff(angle));
+    result.same_speed.push_back(with_turn(same_speed(angle)));
+    result.with_tradeoff.push_back(with_turn(with_tradeoff(angle)));
+  }
+  result.predicted_somersault_rad = result.measured_outcome.somersault_rad;
+  const double measured_time = result.measured_outcome.flight_time_s;
+  if (measured.rotation_known) {
+    for (int k = 0; k < kNumFlightShapes; ++k) {
+      const double inertia = measured.shape_inertia[k];
+      result.shape_somersault_rad[k] =
+          inertia > 0.0 ? measured.somersault_angular_momentum / inertia * measured_time : 0.0;
+    }
+  }
+  // The next half turn, each change alone.
+  constexpr double kMinTurnRad = 1.0 * std::numbers::pi / 180.0;
+  NextHalfTurn& next = result.next_half_turn;
+  if (measured.rotation_known && std::abs(result.predicted_somersault_rad) >= kMinTurnRad &&
+      measured_time > 0.0) {
+    const double turned = std::abs(result.predicted_somersault_rad);
+    const double sign = result.predicted_somersault_rad > 0.0 ? 1.0 : -1.0;
+    next.valid = true;
+    next.target_rad = sign * std::numbers::pi * (std::floor(turned / std::numbers::pi + 1e-9) + 1.0);
+    const double factor = std::abs(next.target_rad) / turned;
+    next.flight_time_s = measured_time * factor;
+    next.angular_momentum = measured.somersault_angular_momentum * factor;
+    next.angular_momentum_gain = factor - 1.0;
+    // Angle at the measured speed: T(θ) rises with θ.
+    if (same_speed(kHalfPi).flight_time_s >= next.flight_time_s) {
+      double lo = -kHalfPi, hi = kHalfPi;
+      for (int i = 0; i < 80; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (same_speed(mid).flight_time_s >= next.flight_time_s ? hi : lo) = mid;
+      }
+      next.angle_rad = hi;
+    }
+    // Speed at the measured angle: h0 + v_z T − g T²/2 = h1.
+    const double t = next.flight_time_s;
+    const double vz = (h1 - h0 + 0.5 * g * t * t) / t;
+    if (std::sin(measured.angle_rad) > 0.01 && vz > 0.0) {
+      next.speed_mps = vz / std::sin(measured.angle_rad);
+    }
+    // The most open standard shape that reaches it (layout, pike, tuck).
+    for (const FlightShape shape : {FlightShape::kLayout, FlightShape::kPike, FlightShape::kTuck}) {
+      if (std::abs(result.shape_somersault_rad[static_cast<int>(shape)]) >=
+          std::abs(next.target_rad)) {
+        next.shape = shape;
+        break;
+      }
+    }
   }
   result.distance_optimum_same_speed_rad = OptimumDistanceAngle(measured.speed_mps, h0, h1, g);
   result.height_optimum_same_speed_rad = kHalfPi;
@@ -215,6 +315,7 @@ WhatIfAnalysis AnalyzeWhatIf(const TakeoffConditions& measured, JumpGoal goal,
                     "At %.0f° with the speed you could keep there (%.1f m/s) you would have "
                     "had %.2f s more in the air to rotate.",
                     best_deg, best.speed_mps, gain_s);
+      AddRotationAdvice(result, &result.advice);
       break;
     }
   }

@@ -16,11 +16,14 @@
 // and its optima are found numerically. docs/biomechanics.md states the
 // model's limits.
 
+#include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "takeoff/biomech/ballistic.h"
+#include "takeoff/biomech/body_inertia.h"
 #include "takeoff/biomech/jump_metrics.h"
 
 namespace takeoff {
@@ -41,6 +44,13 @@ struct TakeoffConditions {
   double angle_rad = 0.0;         // above the horizontal, θ
   double takeoff_height_m = 0.0;  // COM height at take-off, h0
   double landing_height_m = 0.0;  // COM height at landing, h1
+  // Rotation (flight_dynamics.h); `rotation_known` false leaves every
+  // somersault at 0. The somersault of a flight of time T in the shape shown
+  // is L_s · mean(1/I_s) · T; in a standard shape L_s / I_shape · T.
+  bool rotation_known = false;
+  double somersault_angular_momentum = 0.0;  // L_s, kg m²/s, + = backward
+  double mean_inverse_inertia = 0.0;         // time mean of 1 / I_s(t) in flight, 1 / (kg m²)
+  std::array<double, kNumFlightShapes> shape_inertia{};  // I_s of tuck, pike, layout, kg m²
 };
 
 // The take-off conditions of a measured jump.
@@ -54,6 +64,20 @@ struct FlightOutcome {
   double height_m = 0.0;       // COM rise from take-off to apex
   double distance_m = 0.0;     // horizontal COM displacement to landing (0 unless lands)
   double flight_time_s = 0.0;  // time to landing (0 unless lands)
+  double somersault_rad = 0.0;  // in the shape shown, over flight_time_s (+ = backward)
+};
+
+// What it takes to reach the next half turn beyond the predicted somersault
+// (in its direction), each change alone, the rest as measured.
+struct NextHalfTurn {
+  bool valid = false;                   // a rotation was known and not ~0
+  double target_rad = 0.0;              // the next multiple of π beyond |predicted|, signed
+  double flight_time_s = 0.0;           // flight time that reaches it (shape, L kept)
+  std::optional<double> angle_rad;      // take-off angle giving that time at the measured speed
+  std::optional<double> speed_mps;      // take-off speed giving it at the measured angle
+  double angular_momentum = 0.0;        // L_s reaching it in the measured flight time and shape
+  double angular_momentum_gain = 0.0;   // that / measured − 1
+  std::optional<FlightShape> shape;     // most open standard shape reaching it (L, time kept)
 };
 
 // Free-flight outcome from h0 to h1 at `speed_mps` and `angle_rad`.
@@ -86,7 +110,12 @@ struct WhatIfAnalysis {
   double height_optimum_tradeoff_rad = 0.0;       // numeric
   double flight_time_optimum_tradeoff_rad = 0.0;  // numeric
   FlightOutcome best_for_goal;                    // trade-off model at its optimum for `goal`
-  std::string advice;                             // one sentence
+  // Somersault of the measured flight time in each standard shape (rad, + =
+  // backward; 0 without rotation), indexed by FlightShape.
+  std::array<double, kNumFlightShapes> shape_somersault_rad{};
+  double predicted_somersault_rad = 0.0;  // in the shape shown, measured take-off
+  NextHalfTurn next_half_turn;
+  std::string advice;                             // one sentence (rotation goal: with the turn)
 };
 
 // The what-if analysis for `goal`. Throws InvalidOptions on bad options or

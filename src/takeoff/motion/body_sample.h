@@ -22,6 +22,7 @@ namespace takeoff {
 struct BodySample {
   double time_s = 0.0;  // frame time; frame k of a video is at k / fps
   bool valid = false;   // false for a lost frame: the fields below are then meaningless
+  double confidence = 1.0;  // 0..1, the tracker's belief in this frame (1 for truth poses)
   std::array<Eigen::Vector3d, kNumKeypoints> keypoints_in_world{};  // joint centres, metres
   Eigen::Vector3d com_in_world = Eigen::Vector3d::Zero();           // whole-body COM, metres
   Eigen::Vector3d principal_axis = Eigen::Vector3d::UnitZ();        // unit, longitudinal
