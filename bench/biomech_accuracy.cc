@@ -1,17 +1,34 @@
-// Accuracy of the biomechanics "from truth poses" (issue 7): for every clip
-// folder D/<clip>/truth.json, feeds the truth keypoints and COM through
-// pipeline::AnalyzePoses() and compares the jumps and phases it finds with
-// the truth's (eval::EvaluateClip()). Verifies the biomechanics independently
-// of the tracker. Prints one row per clip (the worst of its jumps), then the
-// mean and the max of |error| over all truth jumps, and the issue's floors
-// (on the mean; the max is shown too). Two phase columns: "phase fr", the
-// phases analysis.json carries (the recognizer's), and "bm phase fr",
-// biomech's own LabelPhases() with the recognizer off.
+// Accuracy of the biomechanics (issue 7), two columns side by side.
 //
-// Usage: biomech_accuracy DEVSET_DIR [--skill-from-truth]   (e.g. out/devset)
-// A missed truth jump, or a missed phase boundary, is counted and printed.
+// "From truth poses": for every clip folder D/<clip>/truth.json, feeds the
+// truth keypoints and COM through pipeline::AnalyzePoses() and compares the
+// jumps and phases it finds with the truth's (eval::EvaluateClip()).
+// Verifies the biomechanics independently of the tracker.
+//
+// "From tracked poses" (with --analysis-dir A): A/<clip>/analysis.json, as
+// bench/track_accuracy.sh writes them (out/track-bench/product/), is the
+// tracker's output; the biomechanics is run again on its frames
+// (AnalyzePoses() of today's code on the tracked keypoints, COM and
+// confidences; the jumps the file holds are not used, they come from
+// whatever biomech the tracker run linked), and the result is scored
+// against the truth the same way. Each truth jump is matched to a result
+// jump by eval's rule (docs/eval.md); misses are counted, never scored.
+//
+// Prints one row per clip (the worst of its jumps) per column, then a
+// summary table: per measure the mean and max |error| over the authored
+// clips' truth jumps for both columns, with the issue's floors (judged on
+// the mean). Clips whose name holds "mocap" (motion-capture truth, whose
+// definitions differ: hand contact is contact, each arc a jump) are
+// summarised apart and not judged. Extra rows: the somersault the angular
+// momentum predicts (∫ L/I dt) against the truth and against the measured
+// one, and, for the tracked column, what dominates the errors (take-off and
+// landing instants, COM noise off the ballistic fit, jumps flagged
+// low_confidence).
+//
+// Usage: biomech_accuracy DEVSET_DIR [--analysis-dir DIR]   (e.g. out/devset)
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,27 +52,28 @@ namespace {
 namespace fs = std::filesystem;
 using takeoff::eval::kJumpMetricNames;
 
-// The columns of the table: a jump metric (or phase boundaries), its unit
-// scale and the issue's floor in that unit.
+// The columns of the per-clip table and the rows of the summary: a jump
+// metric (or phase boundaries), its unit scale and the issue's floors.
 struct Column {
   const char* title;
-  const char* metric;  // kJumpMetricNames entry; nullptr for phases
-  double scale;        // error unit → column unit
-  bool relative;       // % of the truth value
-  double floor;        // issue 7, "from truth poses"
+  const char* metric;     // kJumpMetricNames entry; nullptr for phases
+  double scale;           // error unit → column unit
+  bool relative;          // % of the truth value
+  double floor;           // issue 7, "from truth poses"
+  double tracked_floor;   // issue 7, "from tracked poses"
 };
 
 constexpr Column kColumns[] = {
-    {"height cm", "height_m", 100.0, false, 0.5},
-    {"flight ms", "flight_time_s", 1000.0, false, 5.0},
-    {"angle deg", "takeoff_angle_deg", 1.0, false, 0.5},
-    {"speed %", "takeoff_speed_mps", 100.0, true, 1.0},
-    {"dist cm", "distance_m", 100.0, false, 1.0},
-    {"somer deg", "somersault_deg", 1.0, false, 2.0},
-    {"twist deg", "twist_deg", 1.0, false, 2.0},
-    {"split deg", "max_split_deg", 1.0, false, 1.0},
-    {"phase fr", nullptr, 1.0, false, 1.0},
-    {"bm phase fr", nullptr, 1.0, false, 1.0},
+    {"height cm", "height_m", 100.0, false, 0.5, 2.0},
+    {"flight ms", "flight_time_s", 1000.0, false, 5.0, 17.0},
+    {"angle deg", "takeoff_angle_deg", 1.0, false, 0.5, 3.0},
+    {"speed %", "takeoff_speed_mps", 100.0, true, 1.0, 5.0},
+    {"dist cm", "distance_m", 100.0, false, 1.0, 5.0},
+    {"somer deg", "somersault_deg", 1.0, false, 2.0, 15.0},
+    {"twist deg", "twist_deg", 1.0, false, 2.0, 15.0},
+    {"split deg", "max_split_deg", 1.0, false, 1.0, 8.0},
+    {"phase fr", nullptr, 1.0, false, 1.0, 2.0},
+    {"bm phase fr", nullptr, 1.0, false, 1.0, 2.0},
 };
 constexpr int kNumColumns = static_cast<int>(std::size(kColumns));
 // The two phase columns: the phases analysis.json carries (the recognizer's,
@@ -63,6 +81,24 @@ constexpr int kNumColumns = static_cast<int>(std::size(kColumns));
 // (the recognizer off).
 constexpr int kRecognizerPhaseColumn = kNumColumns - 2;
 constexpr int kBiomechPhaseColumn = kNumColumns - 1;
+// Rows beyond the floors (summary only).
+enum Extra {
+  kPredictedVsTruth,     // |∫L/I dt − truth somersault|, deg
+  kMeasuredVsPredicted,  // |measured − predicted somersault|, deg
+  kTakeoffInstant,       // |take-off instant error|, ms
+  kLandingInstant,       // |landing instant error|, ms
+  kFitResidual,          // RMS of the COM off the ballistic fit, cm
+  kComError,             // |COM − truth COM| over the flight frames, cm
+  kLowConfidence,        // jumps flagged low_confidence, 0/1 per jump
+  kNumExtras,
+};
+constexpr const char* kExtraTitles[kNumExtras] = {
+    "somersault from L vs truth deg", "somersault measured vs from L deg",
+    "take-off instant ms",            "landing instant ms",
+    "COM RMS off the fit cm",         "COM vs truth in flight cm",
+    "jumps flagged low_confidence %",
+};
+constexpr double kExtraScale[kNumExtras] = {1, 1, 1, 1, 1, 1, 100};
 
 int MetricIndex(const char* name) {
   for (int i = 0; i < takeoff::eval::kNumJumpMetrics; ++i) {
@@ -71,19 +107,28 @@ int MetricIndex(const char* name) {
   throw takeoff::LogicError(std::string("no jump metric ") + name);
 }
 
-struct Errors {
-  std::vector<std::vector<double>> values = std::vector<std::vector<double>>(kNumColumns);
-  void Add(int column, double value) { values[column].push_back(value); }
-  std::optional<double> Max(int column) const {
-    if (values[column].empty()) return std::nullopt;
-    return *std::max_element(values[column].begin(), values[column].end());
+struct Values {
+  std::vector<double> v;
+  void Add(double x) { v.push_back(x); }
+  std::optional<double> Max() const {
+    if (v.empty()) return std::nullopt;
+    return *std::max_element(v.begin(), v.end());
   }
-  std::optional<double> Mean(int column) const {
-    if (values[column].empty()) return std::nullopt;
+  std::optional<double> Mean() const {
+    if (v.empty()) return std::nullopt;
     double sum = 0;
-    for (double v : values[column]) sum += v;
-    return sum / values[column].size();
+    for (double x : v) sum += x;
+    return sum / v.size();
   }
+};
+
+// Everything one source (truth or tracked poses) gives over a set of clips.
+struct Errors {
+  std::array<Values, kNumColumns> columns;
+  std::array<Values, kNumExtras> extras;
+  int truth_jumps = 0, matched_jumps = 0, boundaries = 0, boundaries_found = 0;
+  int own_boundaries = 0, own_boundaries_found = 0, clips = 0, clips_with_result = 0;
+  std::map<std::string, std::tuple<int, int, double, double>> own_by_transition;
 };
 
 void PrintCell(std::optional<double> value) {
@@ -100,15 +145,213 @@ void PrintHeader() {
   std::printf(" %8s\n", "ms");
 }
 
+bool IsMocap(const fs::path& clip) {
+  return clip.filename().string().find("mocap") != std::string::npos;
+}
+
+// Biomech on `poses`, scored against `truth`; adds to every accumulator in
+// `sinks` and prints the clip's row.
+void ScoreClip(const fs::path& clip, const takeoff::io::AnalysisFile& truth,
+               const takeoff::io::AnalysisFile& poses, const std::vector<Errors*>& sinks) {
+  const takeoff::eval::EvalOptions eval_options;
+  const takeoff::pipeline::PoseAnalysisOptions options;
+  takeoff::pipeline::PoseAnalysisOptions biomech_options;
+  biomech_options.recognize_skills = false;
+  const auto start = std::chrono::steady_clock::now();
+  const takeoff::pipeline::PoseAnalysis result = takeoff::pipeline::AnalyzePoses(poses, options);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const takeoff::eval::ClipEval eval =
+      takeoff::eval::EvaluateClip(truth, result.analysis, eval_options, clip.filename());
+  Errors row;
+  auto add = [&](int column, double value) {
+    row.columns[column].Add(value);
+    for (Errors* e : sinks) e->columns[column].Add(value);
+  };
+  auto extra = [&](int which, double value) {
+    for (Errors* e : sinks) e->extras[which].Add(value * kExtraScale[which]);
+  };
+  // Truth COM by frame, for the COM error in flight.
+  std::map<int64_t, Eigen::Vector3d> truth_com;
+  for (const takeoff::io::FrameRecord& f : truth.frames) {
+    if (f.com) truth_com[f.frame] = *f.com;
+  }
+  for (Errors* e : sinks) {
+    ++e->clips;
+    e->clips_with_result += 1;
+  }
+  for (const takeoff::eval::JumpEval& jump : eval.jumps) {
+    for (Errors* e : sinks) ++e->truth_jumps;
+    if (!jump.result_index) continue;
+    for (Errors* e : sinks) ++e->matched_jumps;
+    const takeoff::io::JumpRecord& truth_jump = truth.jumps.at(jump.truth_index);
+    const takeoff::io::JumpRecord& got = result.analysis.jumps.at(*jump.result_index);
+    for (int c = 0; c < kNumColumns; ++c) {
+      if (kColumns[c].metric == nullptr) continue;
+      const std::optional<double> error = jump.errors[MetricIndex(kColumns[c].metric)];
+      if (!error) continue;
+      double value = std::abs(*error) * kColumns[c].scale;
+      if (kColumns[c].relative) value /= std::max(truth_jump.takeoff_speed_mps, 1e-9);
+      add(c, value);
+    }
+    if (const auto it = got.rotation.find("predicted_somersault_deg"); it != got.rotation.end()) {
+      extra(kPredictedVsTruth, std::abs(it->second - truth_jump.somersault_deg));
+      extra(kMeasuredVsPredicted, std::abs(got.somersault_deg - it->second));
+    }
+    if (const auto e = jump.errors[MetricIndex("takeoff_time_s")]) {
+      extra(kTakeoffInstant, 1000.0 * std::abs(*e));
+    }
+    if (const auto e = jump.errors[MetricIndex("landing_time_s")]) {
+      extra(kLandingInstant, 1000.0 * std::abs(*e));
+    }
+    const takeoff::JumpMetrics& m = result.jumps.jumps.at(*jump.result_index);
+    extra(kFitResidual, 100.0 * m.flight_fit.rms_residual_m);
+    extra(kLowConfidence, m.low_confidence ? 1.0 : 0.0);
+    Values com;
+    for (const takeoff::io::FrameRecord& f : poses.frames) {
+      if (f.frame <= got.takeoff_frame || f.frame >= got.landing_frame || !f.com) continue;
+      if (const auto it = truth_com.find(f.frame); it != truth_com.end()) {
+        com.Add((*f.com - it->second).norm());
+      }
+    }
+    if (const auto mean = com.Mean()) extra(kComError, 100.0 * *mean);
+  }
+  for (const takeoff::eval::PhaseBoundaryEval& b : eval.phase_boundaries) {
+    for (Errors* e : sinks) ++e->boundaries;
+    if (!b.error_frames) continue;
+    for (Errors* e : sinks) ++e->boundaries_found;
+    add(kRecognizerPhaseColumn, static_cast<double>(*b.error_frames));
+  }
+  const takeoff::pipeline::PoseAnalysis own =
+      takeoff::pipeline::AnalyzePoses(poses, biomech_options);
+  const takeoff::eval::ClipEval own_eval =
+      takeoff::eval::EvaluateClip(truth, own.analysis, eval_options, clip.filename());
+  for (const takeoff::eval::PhaseBoundaryEval& b : own_eval.phase_boundaries) {
+    const std::string name = std::string(takeoff::io::PhaseName(b.from)) + "->" +
+                             std::string(takeoff::io::PhaseName(b.to));
+    for (Errors* e : sinks) {
+      auto& [count, found, sum, worst] = e->own_by_transition[name];
+      ++count;
+      ++e->own_boundaries;
+      if (b.error_frames) {
+        ++found;
+        ++e->own_boundaries_found;
+        sum += static_cast<double>(*b.error_frames);
+        worst = std::max(worst, static_cast<double>(*b.error_frames));
+      }
+    }
+    if (b.error_frames) add(kBiomechPhaseColumn, static_cast<double>(*b.error_frames));
+  }
+  char jumps[32];
+  std::snprintf(jumps, sizeof(jumps), "%d/%d", eval.num_matched_jumps, eval.num_truth_jumps);
+  std::printf("%-26s %6s", clip.filename().c_str(), jumps);
+  for (int c = 0; c < kNumColumns; ++c) PrintCell(row.columns[c].Max());
+  std::printf(" %8.2f\n", ms);
+}
+
+// A truth clip with no tracked result: its jumps are all missed.
+void CountMissingClip(const takeoff::io::AnalysisFile& truth, const std::vector<Errors*>& sinks) {
+  for (Errors* e : sinks) {
+    ++e->clips;
+    e->truth_jumps += static_cast<int>(truth.jumps.size());
+  }
+}
+
+void PrintMeanMax(const char* title, const Errors& e) {
+  std::printf("%-26s %6s", (std::string(title) + " mean").c_str(), "");
+  for (int c = 0; c < kNumColumns; ++c) PrintCell(e.columns[c].Mean());
+  std::printf("\n%-26s %6s", (std::string(title) + " max").c_str(), "");
+  for (int c = 0; c < kNumColumns; ++c) PrintCell(e.columns[c].Max());
+  std::printf("\n");
+}
+
+// The side-by-side summary of the authored clips.
+void PrintSummary(const Errors& truth, const Errors* tracked) {
+  std::printf("\nsummary, authored clips (mean / max |error| over matched truth jumps; floors on "
+              "the mean)\n");
+  std::printf("%-36s %9s %9s %7s %4s", "measure", "truth mn", "truth mx", "floor", "ok");
+  if (tracked) std::printf(" | %9s %9s %7s %4s", "track mn", "track mx", "floor", "ok");
+  std::printf("\n");
+  auto cell = [](std::optional<double> v) {
+    if (v) {
+      std::printf(" %9.3f", *v);
+    } else {
+      std::printf(" %9s", "-");
+    }
+  };
+  int misses = 0, tracked_misses = 0;
+  for (int c = 0; c < kNumColumns; ++c) {
+    std::printf("%-36s", kColumns[c].title);
+    const auto mean = truth.columns[c].Mean();
+    const bool ok = mean && *mean <= kColumns[c].floor;
+    misses += ok ? 0 : 1;
+    cell(mean);
+    cell(truth.columns[c].Max());
+    std::printf(" %7.2f %4s", kColumns[c].floor, ok ? "yes" : "NO");
+    if (tracked) {
+      const auto t = tracked->columns[c].Mean();
+      const bool tok = t && *t <= kColumns[c].tracked_floor;
+      tracked_misses += tok ? 0 : 1;
+      std::printf(" |");
+      cell(t);
+      cell(tracked->columns[c].Max());
+      std::printf(" %7.2f %4s", kColumns[c].tracked_floor, tok ? "yes" : "NO");
+    }
+    std::printf("\n");
+  }
+  for (int x = 0; x < kNumExtras; ++x) {
+    std::printf("%-36s", kExtraTitles[x]);
+    cell(truth.extras[x].Mean());
+    cell(truth.extras[x].Max());
+    std::printf(" %7s %4s", "", "");
+    if (tracked) {
+      std::printf(" |");
+      cell(tracked->extras[x].Mean());
+      cell(tracked->extras[x].Max());
+    }
+    std::printf("\n");
+  }
+  std::printf("%-36s %9d/%-9d %12s", "jumps found / truth jumps", truth.matched_jumps,
+              truth.truth_jumps, "");
+  if (tracked) {
+    std::printf(" | %9d/%-9d (%d missed; %d of %d clips have a result)", tracked->matched_jumps,
+                tracked->truth_jumps, tracked->truth_jumps - tracked->matched_jumps,
+                tracked->clips_with_result, tracked->clips);
+  }
+  std::printf("\n%-36s %9d/%-9d %12s", "phase boundaries found", truth.boundaries_found,
+              truth.boundaries, "");
+  if (tracked) std::printf(" | %9d/%-9d", tracked->boundaries_found, tracked->boundaries);
+  std::printf("\nrows whose mean is over the floor: from truth %d", misses);
+  if (tracked) std::printf(", from tracked %d", tracked_misses);
+  std::printf("\nbiomech's own phase boundaries from truth (mean / max frames, found):");
+  for (const auto& [name, stats] : truth.own_by_transition) {
+    const auto& [count, found, sum, worst] = stats;
+    std::printf(" %s %.2f / %.0f (%d/%d)", name.c_str(), found > 0 ? sum / found : 0.0, worst,
+                found, count);
+  }
+  std::printf("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
-    std::fprintf(stderr, "usage: biomech_accuracy DEVSET_DIR\n");
+    std::fprintf(stderr, "usage: biomech_accuracy DEVSET_DIR [--analysis-dir DIR]\n");
     return 2;
   }
   try {
     const fs::path root = argv[1];
+    std::optional<fs::path> analysis_dir;
+    for (int a = 2; a < argc; ++a) {
+      if (std::strcmp(argv[a], "--analysis-dir") == 0 && a + 1 < argc) {
+        analysis_dir = argv[++a];
+      } else {
+        throw takeoff::InputError(std::string("unknown argument ") + argv[a]);
+      }
+    }
+    if (analysis_dir && !fs::is_directory(*analysis_dir)) {
+      throw takeoff::InputError("--analysis-dir " + analysis_dir->string() + " is not a folder");
+    }
     std::vector<fs::path> clips;
     for (const auto& entry : fs::directory_iterator(root)) {
       if (entry.is_directory() && fs::exists(entry.path() / takeoff::eval::kTruthFileName)) {
@@ -118,110 +361,38 @@ int main(int argc, char** argv) {
     std::sort(clips.begin(), clips.end());
     if (clips.empty()) throw takeoff::InputError("no <clip>/truth.json under " + root.string());
 
+    Errors truth_authored, truth_mocap, tracked_authored, tracked_mocap;
     std::printf("biomechanics from truth poses: |result - truth| per clip (worst jump)\n");
     PrintHeader();
-    Errors all;
-    int num_truth_jumps = 0, num_matched = 0, num_boundaries = 0, num_boundaries_found = 0;
-    double total_ms = 0;
-    const takeoff::eval::EvalOptions eval_options;
-    const takeoff::pipeline::PoseAnalysisOptions options;
-    takeoff::pipeline::PoseAnalysisOptions biomech_options;
-    biomech_options.recognize_skills = false;
-    int num_own_boundaries = 0, num_own_boundaries_found = 0;
-    std::map<std::string, std::tuple<int, int, double, double>> own_by_transition;
+    std::vector<takeoff::io::AnalysisFile> truths;
     for (const fs::path& clip : clips) {
-      const takeoff::io::AnalysisFile truth =
-          takeoff::eval::ReadTruthFile((clip / takeoff::eval::kTruthFileName).string());
-      const auto start = std::chrono::steady_clock::now();
-      const takeoff::pipeline::PoseAnalysis result =
-          takeoff::pipeline::AnalyzePoses(truth, options);
-      const double ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
-      total_ms += ms;
-      const takeoff::eval::ClipEval eval =
-          takeoff::eval::EvaluateClip(truth, result.analysis, eval_options, clip.filename());
-      Errors row;
-      for (const takeoff::eval::JumpEval& jump : eval.jumps) {
-        ++num_truth_jumps;
-        if (!jump.result_index) continue;
-        ++num_matched;
-        const takeoff::io::JumpRecord& truth_jump = truth.jumps.at(jump.truth_index);
-        for (int c = 0; c < kNumColumns; ++c) {
-          if (kColumns[c].metric == nullptr) continue;
-          const std::optional<double> error = jump.errors[MetricIndex(kColumns[c].metric)];
-          if (!error) continue;
-          double value = std::abs(*error) * kColumns[c].scale;
-          if (kColumns[c].relative) value /= std::max(truth_jump.takeoff_speed_mps, 1e-9);
-          row.Add(c, value);
-          all.Add(c, value);
+      truths.push_back(
+          takeoff::eval::ReadTruthFile((clip / takeoff::eval::kTruthFileName).string()));
+      ScoreClip(clip, truths.back(), truths.back(),
+                {IsMocap(clip) ? &truth_mocap : &truth_authored});
+    }
+    PrintMeanMax("authored", truth_authored);
+    PrintMeanMax("mocap (not judged)", truth_mocap);
+
+    if (analysis_dir) {
+      std::printf("\nbiomechanics from tracked poses (%s/<clip>/analysis.json, biomech run again "
+                  "on its frames): |result - truth| per clip (worst jump)\n",
+                  analysis_dir->c_str());
+      PrintHeader();
+      for (size_t i = 0; i < clips.size(); ++i) {
+        const fs::path file = *analysis_dir / clips[i].filename() / "analysis.json";
+        Errors* sink = IsMocap(clips[i]) ? &tracked_mocap : &tracked_authored;
+        if (!fs::exists(file)) {
+          std::printf("%-26s no %s\n", clips[i].filename().c_str(), file.c_str());
+          CountMissingClip(truths[i], {sink});
+          continue;
         }
+        ScoreClip(clips[i], truths[i], takeoff::io::ReadAnalysisFile(file.string()), {sink});
       }
-      for (const takeoff::eval::PhaseBoundaryEval& b : eval.phase_boundaries) {
-        ++num_boundaries;
-        if (!b.error_frames) continue;
-        ++num_boundaries_found;
-        row.Add(kRecognizerPhaseColumn, static_cast<double>(*b.error_frames));
-        all.Add(kRecognizerPhaseColumn, static_cast<double>(*b.error_frames));
-      }
-      const takeoff::pipeline::PoseAnalysis own =
-          takeoff::pipeline::AnalyzePoses(truth, biomech_options);
-      const takeoff::eval::ClipEval own_eval =
-          takeoff::eval::EvaluateClip(truth, own.analysis, eval_options, clip.filename());
-      for (const takeoff::eval::PhaseBoundaryEval& b : own_eval.phase_boundaries) {
-        const std::string name = std::string(takeoff::io::PhaseName(b.from)) + "->" +
-                                 std::string(takeoff::io::PhaseName(b.to));
-        auto& [count, found, sum, worst] = own_by_transition[name];
-        ++count;
-        if (b.error_frames) {
-          ++found;
-          sum += static_cast<double>(*b.error_frames);
-          worst = std::max(worst, static_cast<double>(*b.error_frames));
-        }
-        ++num_own_boundaries;
-        if (!b.error_frames) continue;
-        ++num_own_boundaries_found;
-        row.Add(kBiomechPhaseColumn, static_cast<double>(*b.error_frames));
-        all.Add(kBiomechPhaseColumn, static_cast<double>(*b.error_frames));
-      }
-      char jumps[32];
-      std::snprintf(jumps, sizeof(jumps), "%d/%d", eval.num_matched_jumps, eval.num_truth_jumps);
-      std::printf("%-26s %6s", clip.filename().c_str(), jumps);
-      for (int c = 0; c < kNumColumns; ++c) PrintCell(row.Max(c));
-      std::printf(" %8.2f\n", ms);
+      PrintMeanMax("authored", tracked_authored);
+      PrintMeanMax("mocap (not judged)", tracked_mocap);
     }
-    std::printf("%-26s %6s", "mean", "");
-    for (int c = 0; c < kNumColumns; ++c) PrintCell(all.Mean(c));
-    std::printf(" %8.2f\n", total_ms / clips.size());
-    std::printf("%-26s %6s", "max", "");
-    for (int c = 0; c < kNumColumns; ++c) PrintCell(all.Max(c));
-    std::printf("\n%-26s %6s", "floor (issue 7)", "");
-    for (int c = 0; c < kNumColumns; ++c) std::printf(" %10.3f", kColumns[c].floor);
-    std::printf("\n%-26s %6s", "mean within floor", "");
-    int misses = 0;
-    for (int c = 0; c < kNumColumns; ++c) {
-      const std::optional<double> mean = all.Mean(c);
-      const bool ok = mean && *mean <= kColumns[c].floor;
-      misses += ok ? 0 : 1;
-      std::printf(" %10s", ok ? "yes" : "NO");
-    }
-    std::printf("\n%-26s %6s", "max within floor", "");
-    for (int c = 0; c < kNumColumns; ++c) {
-      const std::optional<double> max = all.Max(c);
-      std::printf(" %10s", max && *max <= kColumns[c].floor ? "yes" : "NO");
-    }
-    std::printf(
-        "\njumps found %d/%d, phase boundaries found %d/%d (biomech's own %d/%d), "
-        "columns whose mean is over the floor %d\n",
-        num_matched, num_truth_jumps, num_boundaries_found, num_boundaries,
-        num_own_boundaries_found, num_own_boundaries, misses);
-    std::printf("biomech's own phase boundaries (mean / max frames, found):");
-    for (const auto& [name, stats] : own_by_transition) {
-      const auto& [count, found, sum, worst] = stats;
-      std::printf(" %s %.2f / %.0f (%d/%d)", name.c_str(), found > 0 ? sum / found : 0.0, worst,
-                  found, count);
-    }
-    std::printf("\n");
+    PrintSummary(truth_authored, analysis_dir ? &tracked_authored : nullptr);
     return 0;
   } catch (const takeoff::Error& e) {
     std::fprintf(stderr, "biomech_accuracy: %s\n", e.what());

@@ -368,16 +368,6 @@ void FlagLowConfidence(const BodySeries& series, const JumpMetricsOptions& optio
   if (jump->landing_method == InstantMethod::kThresholdCrossing) {
     reason("landing instant from the clearance threshold, not the flight");
   }
-  const FlightDynamics& d = jump->dynamics;
-  constexpr double kMinSpreadKgM2ps = 0.5;  // below this the spread is noise on a still body
-  if (d.valid && d.angular_momentum_spread > kMinSpreadKgM2ps &&
-      d.angular_momentum_spread >
-          options.max_angular_momentum_spread * std::abs(d.somersault_angular_momentum)) {
-    std::snprintf(text, sizeof(text),
-                  "angular momentum varies by %.1f kg m2/s over the flight (of %.1f)",
-                  d.angular_momentum_spread, std::abs(d.somersault_angular_momentum));
-    reason(text);
-  }
   jump->low_confidence = !jump->low_confidence_reasons.empty();
 }
 
@@ -402,8 +392,6 @@ void JumpMetricsOptions::Check() const {
               min_frame_confidence, "0 <= min_frame_confidence <= 1");
   CheckOption(max_fit_residual_m > 0.0, "max_fit_residual_m", max_fit_residual_m,
               "max_fit_residual_m > 0");
-  CheckOption(max_angular_momentum_spread > 0.0, "max_angular_momentum_spread",
-              max_angular_momentum_spread, "max_angular_momentum_spread > 0");
 }
 
 std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContactSeries& contact,

@@ -61,12 +61,11 @@ struct JumpMetricsOptions {
   // ([takeoff_frame, landing_frame]) is lost or has a confidence below
   // `min_frame_confidence`, when its COM lies further than
   // `max_fit_residual_m` (RMS) from the ballistic fit, when a take-off or
-  // landing instant came from the threshold fallback, or when the angular
-  // momentum varies over the flight by more than
-  // `max_angular_momentum_spread` of its size (and more than 0.5 kg m²/s).
+  // landing instant came from the threshold fallback. (Whether the angular
+  // momentum stays constant in flight is the rotation's own check:
+  // FlightDynamics::angular_momentum_spread.)
   double min_frame_confidence = 0.5;         // in [0, 1]
   double max_fit_residual_m = 0.03;          // > 0
-  double max_angular_momentum_spread = 0.25;  // > 0
   void Check() const;             // throws InvalidOptions naming the field
 };
 

@@ -90,9 +90,9 @@ void AddRotationAdvice(const WhatIfAnalysis& analysis, std::string* advice) {
                 100.0 * next.angular_momentum_gain);
   *advice += buffer;
   if (next.shape && *next.shape != FlightShape::kTuck) {
-    *advice += std::string(", or a ") + FlightShapeName(*next.shape) + " shape";
+    *advice += std::string(", or the same take-off in a ") + FlightShapeName(*next.shape);
   } else if (next.shape) {
-    *advice += ", or a tight tuck";
+    *advice += ", or the same take-off in a tight tuck";
   }
   if (next.angle_rad) {
     std::snprintf(buffer, sizeof(buffer), ", or %.2f s in the air (a %.0f° take-off at this speed)",
@@ -123,7 +123,9 @@ TakeoffConditions TakeoffConditionsOf(const JumpMetrics& jump) {
   c.takeoff_height_m = jump.takeoff_com_in_world.z();
   c.landing_height_m = jump.landing_com_in_world.z();
   const FlightDynamics& d = jump.dynamics;
-  if (d.valid && d.mean_inverse_inertia > 0.0) {
+  // A flight with hand supports is several arcs with several angular
+  // momenta: no single take-off predicts its turn.
+  if (d.valid && d.mean_inverse_inertia > 0.0 && jump.hand_supports.empty()) {
     c.rotation_known = true;
     c.somersault_angular_momentum = d.somersault_angular_momentum;
     c.mean_inverse_inertia = d.mean_inverse_inertia;
