@@ -130,6 +130,7 @@ WhatIfRecord ReadWhatIf(const JsonCursor& c) {
   w.height_m = c.Field("height_m").Number();
   w.distance_m = c.Field("distance_m").Number();
   w.flight_time_s = c.Field("flight_time_s").NumberIn(0.0, kHuge);
+  if (const auto turn = c.OptionalField("somersault_deg")) w.somersault_deg = turn->Number();
   return w;
 }
 
@@ -178,6 +179,26 @@ JumpRecord ReadJump(const JsonCursor& c) {
   }
   if (const auto lost = c.OptionalField("num_lost_flight_frames")) {
     j.num_lost_flight_frames = lost->Integer(0, kMaxFrames);
+  }
+  if (const auto low = c.OptionalField("low_confidence")) {
+    if (!low->value().is_boolean()) low->Fail("true or false");
+    j.low_confidence = low->value().get<bool>();
+  }
+  if (const auto frames = c.OptionalField("low_confidence_frames")) {
+    const size_t n = frames->ArraySize();
+    for (size_t i = 0; i < n; ++i) {
+      j.low_confidence_frames.push_back(frames->Element(i).Integer(0, kMaxFrames));
+    }
+  }
+  if (const auto reasons = c.OptionalField("low_confidence_reasons")) {
+    const size_t n = reasons->ArraySize();
+    for (size_t i = 0; i < n; ++i) j.low_confidence_reasons.push_back(reasons->Element(i).String());
+  }
+  if (const auto rotation = c.OptionalField("rotation")) {
+    rotation->ExpectObject();
+    for (const auto& item : rotation->value().items()) {
+      j.rotation[item.key()] = rotation->Field(item.key()).Number();
+    }
   }
   return j;
 }
@@ -251,10 +272,12 @@ Json FrameToJson(const FrameRecord& f) {
 }
 
 Json WhatIfToJson(const WhatIfRecord& w) {
-  return Json{{"takeoff_angle_deg", w.takeoff_angle_deg},
-              {"height_m", w.height_m},
-              {"distance_m", w.distance_m},
-              {"flight_time_s", w.flight_time_s}};
+  Json row{{"takeoff_angle_deg", w.takeoff_angle_deg},
+           {"height_m", w.height_m},
+           {"distance_m", w.distance_m},
+           {"flight_time_s", w.flight_time_s}};
+  if (w.somersault_deg) row["somersault_deg"] = *w.somersault_deg;
+  return row;
 }
 
 Json JumpToJson(const JumpRecord& jump) {
@@ -297,6 +320,16 @@ Json JumpToJson(const JumpRecord& jump) {
   if (jump.optimum_angle_deg) j["optimum_angle_deg"] = *jump.optimum_angle_deg;
   if (jump.rests_on_lost_frames) j["rests_on_lost_frames"] = *jump.rests_on_lost_frames;
   if (jump.num_lost_flight_frames) j["num_lost_flight_frames"] = *jump.num_lost_flight_frames;
+  if (jump.low_confidence) {
+    j["low_confidence"] = *jump.low_confidence;
+    j["low_confidence_frames"] = jump.low_confidence_frames;
+    j["low_confidence_reasons"] = jump.low_confidence_reasons;
+  }
+  if (!jump.rotation.empty()) {
+    Json rotation = Json::object();
+    for (const auto& [name, value] : jump.rotation) rotation[name] = value;
+    j["rotation"] = rotation;
+  }
   return j;
 }
 

@@ -74,6 +74,7 @@ struct WhatIfRecord {
   double height_m = 0.0;
   double distance_m = 0.0;
   double flight_time_s = 0.0;
+  std::optional<double> somersault_deg;  // beyond formats.md' example: in the shape shown
   bool operator==(const WhatIfRecord&) const = default;
 };
 
@@ -114,6 +115,13 @@ struct JumpRecord {
   std::optional<double> optimum_angle_deg;        // best take-off angle for the jump's goal
   std::optional<bool> rests_on_lost_frames;       // the flight contains lost frames
   std::optional<int64_t> num_lost_flight_frames;  // lost frames in [takeoff, landing]
+  // A metric rests on lost or low-confidence frames or on a poor fit; the
+  // frames concerned and one reason per cause (written with low_confidence).
+  std::optional<bool> low_confidence;
+  std::vector<int64_t> low_confidence_frames;
+  std::vector<std::string> low_confidence_reasons;
+  // The rotation from angular momentum, numbers by name (docs/biomechanics.md).
+  std::map<std::string, double> rotation;  // written only when not empty
   bool operator==(const JumpRecord&) const = default;
 };
 

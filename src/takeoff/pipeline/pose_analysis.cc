@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <string_view>
 #include <vector>
@@ -62,6 +63,36 @@ bool Finite(const io::WhatIfRecord& row) {
          std::isfinite(row.distance_m) && std::isfinite(row.flight_time_s);
 }
 
+// The jump's "rotation" object: the angular-momentum analysis
+// (docs/biomechanics.md names each field); non-finite values are left out.
+std::map<std::string, double> RotationFields(const FlightDynamics& d, const WhatIfAnalysis& w) {
+  std::map<std::string, double> r;
+  auto put = [&](const std::string& name, double value) {
+    if (std::isfinite(value)) r[name] = value;
+  };
+  put("angular_momentum_kgm2ps", d.somersault_angular_momentum);
+  put("angular_momentum_spread_kgm2ps", d.angular_momentum_spread);
+  put("flight_inertia_kgm2", d.mean_inertia);
+  put("predicted_somersault_deg", d.predicted_somersault_rad * kDegPerRad);
+  put("measured_minus_predicted_deg", d.measured_minus_predicted_rad * kDegPerRad);
+  for (int k = 0; k < kNumFlightShapes; ++k) {
+    const std::string shape = FlightShapeName(static_cast<FlightShape>(k));
+    put(shape + "_inertia_kgm2", d.shape_inertia[k]);
+    if (w.measured.rotation_known) {
+      put(shape + "_somersault_deg", w.shape_somersault_rad[k] * kDegPerRad);
+    }
+  }
+  const NextHalfTurn& next = w.next_half_turn;
+  if (next.valid) {
+    put("next_half_turn_deg", next.target_rad * kDegPerRad);
+    put("next_half_turn_flight_time_s", next.flight_time_s);
+    put("next_half_turn_angular_momentum_kgm2ps", next.angular_momentum);
+    if (next.angle_rad) put("next_half_turn_takeoff_angle_deg", *next.angle_rad * kDegPerRad);
+    if (next.speed_mps) put("next_half_turn_takeoff_speed_mps", *next.speed_mps);
+  }
+  return r;
+}
+
 // The file record of one measured jump, what-if included.
 io::JumpRecord ToJumpRecord(const JumpMetrics& m, const std::vector<io::JumpRecord>& input_jumps,
                             const recognize::RecognizedJump* recognized,
@@ -100,16 +131,27 @@ io::JumpRecord ToJumpRecord(const JumpMetrics& m, const std::vector<io::JumpReco
   j.base_of_support_at_takeoff_m = m.base_of_support_at_takeoff_m;
   j.rests_on_lost_frames = m.rests_on_lost_frames;
   j.num_lost_flight_frames = m.num_lost_flight_frames;
+  j.low_confidence = m.low_confidence;
+  j.low_confidence_frames.assign(m.low_confidence_frames.begin(), m.low_confidence_frames.end());
+  j.low_confidence_reasons = m.low_confidence_reasons;
 
   const WhatIfAnalysis what_if =
       AnalyzeWhatIf(TakeoffConditionsOf(m), GoalForSkill(io::SkillName(j.skill)), options.what_if);
+  const bool turns = what_if.measured.rotation_known;
   for (const FlightOutcome& outcome : what_if.same_speed) {
-    const io::WhatIfRecord row = ToWhatIfRecord(outcome);
+    io::WhatIfRecord row = ToWhatIfRecord(outcome);
+    if (turns && std::isfinite(outcome.somersault_rad)) {
+      row.somersault_deg = outcome.somersault_rad * kDegPerRad;
+    }
     if (Finite(row)) j.what_if.push_back(row);
   }
+  if (m.dynamics.valid) j.rotation = RotationFields(m.dynamics, what_if);
   if (options.tradeoff_rows) {
     for (const FlightOutcome& outcome : what_if.with_tradeoff) {
-      const io::WhatIfRecord row = ToWhatIfRecord(outcome);
+      io::WhatIfRecord row = ToWhatIfRecord(outcome);
+      if (turns && std::isfinite(outcome.somersault_rad)) {
+        row.somersault_deg = outcome.somersault_rad * kDegPerRad;
+      }
       if (Finite(row) && std::isfinite(outcome.speed_mps)) {
         j.what_if_tradeoff.push_back({row, outcome.speed_mps});
       }
@@ -156,6 +198,7 @@ BodySeries BodySeriesFromAnalysisFile(const io::AnalysisFile& poses, double fps)
     sample.valid = true;
     sample.keypoints_in_world = *frame.keypoints_3d;
     sample.com_in_world = *frame.com;
+    sample.confidence = frame.confidence;
     if (frame.principal_axis) sample.principal_axis = frame.principal_axis->normalized();
   }
   return series;
@@ -172,7 +215,10 @@ PoseAnalysis AnalyzePoses(const io::AnalysisFile& poses, const PoseAnalysisOptio
 
   PoseAnalysis result;
   const BodySeries series = BodySeriesFromAnalysisFile(poses, fps);
-  result.jumps = AnalyzeJumps(series, options.jumps);
+  JumpAnalysisOptions jump_options = options.jumps;  // the athlete's mass model for the rotation
+  if (poses.athlete.mass_kg > 0.0) jump_options.metrics.body.mass_kg = poses.athlete.mass_kg;
+  jump_options.metrics.body.sex = poses.athlete.sex == io::Sex::kMale ? Sex::kMale : Sex::kFemale;
+  result.jumps = AnalyzeJumps(series, jump_options);
   recognize::Recognition recognition;
   if (options.recognize_skills && result.jumps.success) {
     recognition = RecognizeSeries(series, result.jumps, options.skill_model, options.recognizer);
