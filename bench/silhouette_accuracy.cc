@@ -6,7 +6,7 @@
 // and the worst clip.
 //
 // Usage: silhouette_accuracy DEVSET_DIR [--dump DIR] [--oracle-background] [--only TEXT]
-//                            [--set NAME=VALUE]...
+//                            [--set NAME=VALUE]... [--learn NAME=VALUE]... [--learner-summary]
 //   --dump DIR            writes each clip's learned background and every 10th
 //                         frame beside its error map (white: hit, red: missed,
 //                         blue: extra), and the athlete zoomed 4 times (frame,
@@ -17,6 +17,8 @@
 //                         stage is scored apart from background learning
 //   --only TEXT           only the clips whose folder name contains TEXT
 //   --set NAME=VALUE      sets a numeric field of vision::EvidenceOptions (a sweep)
+//   --learn NAME=VALUE    sets a numeric field of vision::BackgroundLearnerOptions
+//   --learner-summary     prints each clip's BackgroundSummary to stderr
 // A frame whose true and computed silhouettes are both empty scores 1.
 
 #include <algorithm>
@@ -47,8 +49,41 @@ struct Flags {
   std::string dump;
   std::string only;
   bool oracle = false;
+  bool summary = false;
   takeoff::vision::EvidenceOptions options;
+  takeoff::vision::BackgroundLearnerOptions learner;
 };
+
+// Sets one numeric field of BackgroundLearnerOptions from NAME=VALUE (--learn).
+void SetLearnerOption(const std::string& text, takeoff::vision::BackgroundLearnerOptions* options) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos) throw takeoff::UsageError("--learn wants NAME=VALUE, got '" + text + "'");
+  const std::string name = text.substr(0, eq);
+  const float value = std::stof(text.substr(eq + 1));
+  struct Field {
+    const char* name;
+    float* value;
+  };
+  const Field fields[] = {
+      {"min_sigma", &options->min_sigma},
+      {"change_sigmas", &options->change_sigmas},
+      {"stable_fraction", &options->stable_fraction},
+      {"never_seen_sigmas", &options->never_seen_sigmas},
+      {"enclosure_fraction", &options->enclosure_fraction},
+      {"min_change_fraction", &options->min_change_fraction},
+  };
+  for (const Field& field : fields) {
+    if (name == field.name) {
+      *field.value = value;
+      return;
+    }
+  }
+  if (name == "max_samples") {
+    options->max_samples = static_cast<int>(value);
+    return;
+  }
+  throw takeoff::UsageError("--learn: unknown option '" + name + "'");
+}
 
 // Sets one numeric field of EvidenceOptions from NAME=VALUE (--set).
 void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* options) {
@@ -154,7 +189,7 @@ ClipResult RunClip(const fs::path& dir, const Flags& flags) {
   ClipResult result;
   result.name = dir.filename().string();
   const std::string video = (dir / "clip.mp4").string();
-  BackgroundLearner learner;
+  BackgroundLearner learner(flags.learner);
   std::vector<cv::Mat> frames, masks;
   {
     auto source = takeoff::io::OpenVideo(video);
@@ -167,7 +202,13 @@ ClipResult RunClip(const fs::path& dir, const Flags& flags) {
   }
   if (frames.empty()) throw takeoff::InputError("no frames in " + video);
   const auto start = std::chrono::steady_clock::now();
-  BackgroundModel model = learner.Learn();
+  takeoff::vision::BackgroundSummary summary;
+  BackgroundModel model = learner.Learn(&summary);
+  if (flags.summary) {
+    std::fprintf(stderr, "%s: samples %d, trusted %.4f, never uncovered %.4f, noise %.2f\n",
+                 result.name.c_str(), summary.samples, summary.stable_fraction,
+                 summary.unseen_fraction, summary.noise_sigma);
+  }
   const double learn_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   cv::Mat ever;
@@ -255,6 +296,10 @@ Flags ParseFlags(int argc, char** argv) {
       flags.only = argv[++i];
     } else if (arg == "--set" && i + 1 < argc) {
       SetOption(argv[++i], &flags.options);
+    } else if (arg == "--learn" && i + 1 < argc) {
+      SetLearnerOption(argv[++i], &flags.learner);
+    } else if (arg == "--learner-summary") {
+      flags.summary = true;
     } else if (arg == "--oracle-background") {
       flags.oracle = true;
     } else if (flags.devset.empty() && arg.rfind("--", 0) != 0) {
@@ -304,7 +349,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "silhouette_accuracy: %s\n", e.what());
     std::fprintf(stderr,
                  "usage: silhouette_accuracy DEVSET_DIR [--dump DIR] [--oracle-background] "
-                 "[--only TEXT] [--set NAME=VALUE]...\n");
+                 "[--only TEXT] [--set NAME=VALUE]... [--learn NAME=VALUE]... [--learner-summary]\n");
     return static_cast<int>(e.code());
   }
   return 0;

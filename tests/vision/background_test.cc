@@ -59,6 +59,45 @@ TEST(BackgroundLearner, SeesThroughAnAthleteWhoStandsStillMostOfTheClip) {
   EXPECT_LT(cv::countNonZero(worst > 12.0), spot.area() / 20);
 }
 
+TEST(BackgroundLearner, DoesNotLearnStillLegsOfAFrontViewJump) {
+  // A front view: the legs never move sideways; the torso above them
+  // changes (arms, stripes), and in a few frames the athlete is in the air,
+  // so that the lower legs uncover the wall. The upper legs are covered in
+  // every frame and stable, and so are the pixels beside them: stable and
+  // joined to the border, the legs were once learned as background.
+  const cv::Mat scene = MakeBackground({160, 120});
+  cv::RNG rng(5);
+  BackgroundLearner learner;
+  const cv::Rect legs(70, 50, 16, 36), lifted(70, 40, 16, 36);
+  for (int i = 0; i < 40; ++i) {  // fewer than max_samples: every frame is kept
+    cv::Mat frame = scene.clone();
+    const bool flight = i % 8 == 3;  // 1 frame in 8 in the air, lifted by 10 px
+    const cv::Rect at = flight ? lifted : legs;
+    frame(at).setTo(cv::Scalar(140, 60, 150));
+    // The torso: stripes that move from frame to frame.
+    const cv::Rect torso(at.x - 4, at.y - 24, at.width + 8, 24);
+    frame(torso).setTo(cv::Scalar(30, 140, 200));
+    for (int y = torso.y + (i % 6); y < torso.y + torso.height; y += 6) {
+      frame(cv::Rect(torso.x, y, torso.width, 2)).setTo(cv::Scalar(160, 40, 20));
+    }
+    learner.Add(AddNoise(frame, rng));
+  }
+  const BackgroundModel model = learner.Learn();
+  // The lower legs (uncovered in flight) are the wall; the upper legs (never
+  // uncovered) are filled from the wall, not the trousers' colour.
+  const cv::Rect uncovered(legs.x, lifted.br().y, legs.width, legs.br().y - lifted.br().y);
+  cv::Mat truth_f, diff, worst;
+  scene.convertTo(truth_f, CV_32FC3);
+  cv::absdiff(model.mean()(uncovered), truth_f(uncovered), diff);
+  cv::cvtColor(diff, worst, cv::COLOR_BGR2GRAY);
+  EXPECT_LT(cv::countNonZero(worst > 12.0), uncovered.area() / 20);
+  const cv::Rect never(legs.x, legs.y, legs.width, lifted.br().y - legs.y);
+  const cv::Scalar learned = cv::mean(model.mean()(never));
+  const cv::Scalar wall = cv::mean(truth_f(never));
+  const cv::Scalar trousers(140, 60, 150);
+  EXPECT_LT(cv::norm(learned - wall), cv::norm(learned - trousers));
+}
+
 TEST(BackgroundLearner, KeepsEvenlySpacedSamplesOfALongClip) {
   BackgroundLearner::Options options;
   options.max_samples = 8;

@@ -18,6 +18,13 @@ namespace takeoff::vision {
 namespace {
 
 constexpr float kMaxNoiseRatio = 4.0f;  // cap of a pixel's noise over the scene's median
+// A sample continues a resolved neighbour's background within never_seen_sigmas
+// of the neighbour's noise, but at most this many times the scene's median
+// noise: the spread of a pixel the athlete covers is inflated (up to
+// kMaxNoiseRatio), and with it the mixed pixels along a still athlete's
+// outline passed as continuing the wall, one step after another, until the
+// athlete's colour was in the background.
+constexpr float kMaxContinuityNoise = 2.0f;
 constexpr float kHalfWidthToSigma = 0.6745f;  // half the width of a standard normal's shortest half
 
 std::string SizeText(const cv::Size& size) {
@@ -84,6 +91,10 @@ void BackgroundLearnerOptions::Check() const {
               stable_fraction, "0.5 < stable_fraction <= 1");
   CheckOption(never_seen_sigmas > 0.0f, "never_seen_sigmas", never_seen_sigmas,
               "never_seen_sigmas > 0");
+  CheckOption(enclosure_fraction > 0.0f && enclosure_fraction <= 1.0f, "enclosure_fraction",
+              enclosure_fraction, "0 < enclosure_fraction <= 1");
+  CheckOption(min_change_fraction >= 0.0f && min_change_fraction < 1.0f, "min_change_fraction",
+              min_change_fraction, "0 <= min_change_fraction < 1");
 }
 
 BackgroundLearner::BackgroundLearner(const Options& options) : options_(options) {
@@ -185,10 +196,50 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
       st[p] = agree >= needed ? 255 : 0;
     }
   });
-  // Stable islands enclosed by changing pixels may be an athlete who never
-  // moved there: only stable pixels connected to the image border are trusted.
+  // Stable pixels may be an athlete who never moved there: a front view's
+  // legs, which only move up and down, are stable, and so are the mixed
+  // pixels along their sides, which join them to the stable wall. The still
+  // legs lie between parts that move, the hips and torso above and the feet
+  // below (uncovered in flight), so a stable pixel with changing pixels both
+  // above and below it, within enclosure_fraction of the image height, is
+  // not trusted as a seed; of the others, only those connected to the image
+  // border are (a stable island inside changing pixels may be an athlete
+  // too). The untrusted stable pixels are resolved below like the changing
+  // ones. (Left and right as well cost more than they gained: between the
+  // arms and the body, and on a textured floor beside the feet, the wall
+  // itself was distrusted.)
+  cv::Mat seeds = stable.clone();
+  {
+    // Changing pixels that count: pieces of at least min_change_fraction of
+    // the image (not isolated compression speckle).
+    cv::Mat change_labels, change_stats, centroids;
+    const cv::Mat changing = stable == 0;
+    const int pieces =
+        cv::connectedComponentsWithStats(changing, change_labels, change_stats, centroids, 8, CV_32S);
+    const int min_piece = static_cast<int>(std::ceil(options_.min_change_fraction * pixels));
+    std::vector<uint8_t> counts(static_cast<size_t>(pieces), 0);
+    for (int l = 1; l < pieces; ++l) {
+      counts[static_cast<size_t>(l)] = change_stats.at<int>(l, cv::CC_STAT_AREA) >= min_piece ? 1 : 0;
+    }
+    const int* change_lab = change_labels.ptr<int>();
+    const int reach = static_cast<int>(std::lround(options_.enclosure_fraction * rows));
+    std::vector<uint8_t> above(static_cast<size_t>(rows));
+    uint8_t* sd = seeds.ptr<uint8_t>();
+    for (int x = 0; x < cols; ++x) {
+      int seen = -(reach + 1);
+      for (int y = 0; y < rows; ++y) {
+        if (counts[static_cast<size_t>(change_lab[y * cols + x])] != 0) seen = y;
+        above[static_cast<size_t>(y)] = y - seen <= reach ? 1 : 0;
+      }
+      seen = rows + reach + 1;
+      for (int y = rows - 1; y >= 0; --y) {
+        if (counts[static_cast<size_t>(change_lab[y * cols + x])] != 0) seen = y;
+        if (above[static_cast<size_t>(y)] != 0 && seen - y <= reach) sd[y * cols + x] = 0;
+      }
+    }
+  }
   cv::Mat labels;
-  const int count = cv::connectedComponents(stable, labels, 8, CV_32S);
+  const int count = cv::connectedComponents(seeds, labels, 8, CV_32S);
   std::vector<uint8_t> touches_border(count, 0);
   for (int x = 0; x < cols; ++x) {
     touches_border[labels.at<int>(0, x)] = 1;
@@ -201,8 +252,9 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
   std::vector<uint8_t> resolved(pixels, 0);
   const int* lab = labels.ptr<int>();
   int num_stable = 0;
+  const uint8_t* sd = seeds.ptr<uint8_t>();
   for (int p = 0; p < pixels; ++p) {
-    if (st[p] != 0 && touches_border[lab[p]] != 0) {
+    if (sd[p] != 0 && touches_border[lab[p]] != 0) {
       resolved[p] = 1;
       ++num_stable;
     }
@@ -212,9 +264,10 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
   float* out = mean.ptr<float>();
   int unseen = 0;
   if (num_stable > 0) {
-    // 3. Resolve the changing pixels best match first (Dijkstra-like): a
-    // pixel's key is the smallest distance between one of its samples and
-    // the background of a resolved neighbour, so pixels that clearly continue
+    // 3. Resolve the changing (and untrusted stable) pixels best match first
+    // (Dijkstra-like): a pixel's key is the smallest distance between one of
+    // its samples and the background of a resolved neighbour (in that
+    // neighbour's noise, capped at kMaxContinuityNoise), so pixels that clearly continue
     // their surroundings go first, and one seen only across an edge of the
     // texture waits until a neighbour on its own side is resolved.
     std::vector<float> best_d2(pixels, std::numeric_limits<float>::max());
@@ -232,7 +285,8 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
           for (int k = 0; k < n; ++k) {
             float d2 = 0.0f;
             for (int c = 0; c < 3; ++c) {
-              const float d = (data[k][3 * p + c] - out[3 * q + c]) / sig[3 * q + c];
+              const float d = (data[k][3 * p + c] - out[3 * q + c]) /
+                              std::min(sig[3 * q + c], kMaxContinuityNoise * global_sigma[c]);
               d2 += d * d;
             }
             if (d2 < best_d2[p]) {
@@ -248,6 +302,7 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
       if (resolved[p] != 0) offer_neighbours(p);
     }
     std::vector<float> cluster(n);
+    std::vector<int> member(n);
     const float unseen_d2 = options_.never_seen_sigmas * options_.never_seen_sigmas * 3.0f;
     while (!queue.empty()) {
       const auto [key, p] = queue.top();
@@ -281,17 +336,23 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
         }
         ++unseen;
       } else {
-        // The median of the samples that agree with the chosen one.
+        // The median of the samples that agree with the chosen one in all
+        // three channels (one cluster of colours: agreeing channel by
+        // channel would mix the channels of different colours, such as two
+        // stripes of a shirt and the trousers, into a colour never seen).
         const int best = best_sample[p];
+        int m = 0;
+        for (int k = 0; k < n; ++k) {
+          bool agrees = true;
+          for (int c = 0; c < 3; ++c) {
+            agrees = agrees && std::abs(data[k][3 * p + c] - data[best][3 * p + c]) <=
+                                   options_.change_sigmas * ref_sigma[c];
+          }
+          if (agrees) member[m++] = k;
+        }
         for (int c = 0; c < 3; ++c) {
           const int i = 3 * p + c;
-          const float centre = data[best][i];
-          int m = 0;
-          for (int k = 0; k < n; ++k) {
-            if (std::abs(data[k][i] - centre) <= options_.change_sigmas * ref_sigma[c]) {
-              cluster[m++] = data[k][i];
-            }
-          }
+          for (int j = 0; j < m; ++j) cluster[j] = data[member[j]][i];
           out[i] = MedianOf(cluster.data(), m);
           sig[i] = std::max(ref_sigma[c], 0.7f * global_sigma[c]);
         }

@@ -67,6 +67,12 @@ struct BackgroundLearnerOptions {
   float never_seen_sigmas = 12.0f;   // a changing pixel whose closest sample is further than this
                                      // from its neighbours' background is never uncovered and
                                      // takes their colour, > 0
+  float enclosure_fraction = 0.3333f;  // a stable pixel with changing pixels both above and below
+                                       // it within this share of the image height is not a
+                                       // seed (a front view's still legs between the moving
+                                       // hips and feet), (0, 1]
+  float min_change_fraction = 0.0005f;  // ... counting only changing pieces of at least this share
+                                        // of the image (not compression speckle), [0, 1)
   void Check() const;                // throws InvalidOptions naming the field
 };
 
@@ -74,7 +80,8 @@ struct BackgroundLearnerOptions {
 struct BackgroundSummary {
   int frames_fed = 0;          // frames given to Add()
   int samples = 0;             // frames kept and used
-  double stable_fraction = 0;  // share of pixels no sample disagreed with
+  double stable_fraction = 0;  // share of pixels trusted from the start: stable (the samples
+                               // agree), not between moving parts, joined to the border
   double unseen_fraction = 0;  // share of pixels never uncovered (filled from neighbours)
   float noise_sigma = 0;       // median per-pixel noise std-dev, 8-bit units
 };
