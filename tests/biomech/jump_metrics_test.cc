@@ -387,5 +387,30 @@ TEST(MeasureJumps, HandSupportSplitsTheFlightIntoTwoArcsOfOneJump) {
   }
 }
 
+TEST(MeasureJumps, NoisyFeetThatMissTheLandingAreOverruledByTheCom) {
+  // Noisy poses (5 mm) whose feet stay 8 cm up for 8 frames after touch-down
+  // (a tracker's feet that do not come down): the contact is seen 8 frames
+  // late, but the COM stops falling freely at the landing.
+  SyntheticSeriesSpec spec;
+  spec.noise_m = 0.005;
+  auto synthetic = MakeSyntheticSeries(spec);
+  BodySeries& series = synthetic.series;
+  const auto& truth = synthetic.truth[0];
+  for (int f = truth.landing_frame; f < truth.landing_frame + 8; ++f) {
+    for (const int k : {3, 4, 7, 8}) series.samples[f].keypoints_in_world[k].z() += 0.08;
+  }
+  const JumpAnalysis analysis = Analyze(series);
+  ASSERT_EQ(analysis.jumps.size(), 1u) << analysis.message;
+  const JumpMetrics& m = analysis.jumps[0];
+  const double frame_s = 1.0 / series.fps;
+  EXPECT_EQ(m.landing_method, InstantMethod::kComDeparture);
+  // The support shows once it lifts the COM 3 σ above free fall on two
+  // frames: at 60 fps and σ = 5 mm that is 2-3 frames after touch-down
+  // (8 frames without the COM's check).
+  EXPECT_NEAR(m.landing_time_s, truth.landing_time_s, 3.0 * frame_s);
+  EXPECT_NEAR(m.height_m, truth.height_m, 0.02);
+  EXPECT_TRUE(m.low_confidence);
+}
+
 }  // namespace
 }  // namespace takeoff

@@ -328,6 +328,107 @@ double SplitAngle(const BodySample& sample) {
   return std::atan2(left.cross(right).norm(), left.dot(right));
 }
 
+// Frames cut off the ends of a fit, and the supported frame next to each end.
+struct SupportedEnds {
+  int front = 0, back = 0;             // frames cut
+  double front_instant_s = 0.0, back_instant_s = 0.0;  // where the COM left free fall
+};
+
+// Free fall check for noisy poses: a supported COM (on the floor before the
+// take-off or after the landing) stays above the flight's parabola, by
+// (a + g) Δt² / 2 for a support acceleration a. Cuts the frames at one end
+// of `fit_frames` (`back`: the last ones) while the two outermost both lie
+// more than 3 robust standard deviations (1.4826 · MAD of the residuals of
+// the middle half of the frames) above the refitted parabola, keeping at
+// least `min_frames` and half of the frames, and only while the outermost
+// frame's feet are within `max_clearance_m` of the floor (a contact the
+// feet nearly show; with the feet high the support is the hands); refits
+// `fit`. Returns the number cut.
+int TrimSupportedEnd(const BodySeries& series, const FootContactSeries& contact,
+                     double max_clearance_m, double g, int min_frames, bool back,
+                     std::vector<int>* fit_frames, BallisticFit* fit, double* instant_s) {
+  constexpr double kSigmas = 3.0;
+  constexpr double kMinScaleM = 0.002;  // below this the poses are exact enough
+  const size_t keep = std::max<size_t>(static_cast<size_t>(min_frames),
+                                       (fit_frames->size() + 1) / 2);
+  int cut = 0;
+  std::vector<int> cut_frames;  // outermost first
+  std::vector<double> times, residuals;
+  std::vector<Eigen::Vector3d> positions;
+  while (fit_frames->size() > std::max<size_t>(keep, 3)) {
+    residuals.clear();
+    for (const int k : *fit_frames) {
+      residuals.push_back(series.samples[k].com_in_world.z() -
+                          fit->PositionAt(series.samples[k].time_s).z());
+    }
+    // Scale from the middle half of the flight, which is airborne.
+    const size_t quarter = residuals.size() / 4;
+    std::vector<double> deviations(residuals.begin() + quarter, residuals.end() - quarter);
+    const double centre = Median(deviations);
+    for (double& d : deviations) d = std::abs(d - centre);
+    const double scale = std::max(1.4826 * Median(deviations), kMinScaleM);
+    const size_t n = residuals.size();
+    const double outer = back ? residuals[n - 1] : residuals[0];
+    const double inner = back ? residuals[n - 2] : residuals[1];
+    if (!(outer > kSigmas * scale && inner > kSigmas * scale)) break;
+    // Only the feet: a support with the feet high is the hands (or noise).
+    const FootContact& c = contact.frames[back ? fit_frames->back() : fit_frames->front()];
+    if (std::min(c.left_clearance_m, c.right_clearance_m) > max_clearance_m) break;
+    if (back) {
+      cut_frames.push_back(fit_frames->back());
+      fit_frames->pop_back();
+    } else {
+      cut_frames.push_back(fit_frames->front());
+      fit_frames->erase(fit_frames->begin());
+    }
+    ++cut;
+    times.clear();
+    positions.clear();
+    for (const int k : *fit_frames) {
+      times.push_back(series.samples[k].time_s);
+      positions.push_back(series.samples[k].com_in_world);
+    }
+    *fit = FitBallistic(times, positions, g);
+  }
+  if (cut > 0) {
+    // The contact instant t_c: a support that starts at t_c lifts the COM
+    // above the parabola by k (t − t_c)² / 2, so sqrt(residual) is a line
+    // in t through t_c; fitted over the innermost cut frames (up to 4).
+    // A support must lift the COM by 3 σ on two frames to be cut, so at high
+    // frame rates t_c may lie a frame or two inside the fit; it is not
+    // sought there (see below).
+    constexpr int kKinkFrames = 4;
+    double sw = 0, st = 0, sr = 0, stt = 0, str = 0;
+    int used = 0;
+    for (int i = cut - 1; i >= 0 && used < kKinkFrames; --i, ++used) {
+      const BodySample& sample = series.samples[cut_frames[i]];
+      const double r = sample.com_in_world.z() - fit->PositionAt(sample.time_s).z();
+      const double root = std::sqrt(std::max(r, 0.0));
+      sw += 1;
+      st += sample.time_s;
+      sr += root;
+      stt += sample.time_s * sample.time_s;
+      str += sample.time_s * root;
+    }
+    const double inner_cut_s = series.samples[cut_frames.back()].time_s;
+    const double kept_s = series.samples[back ? fit_frames->back() : fit_frames->front()].time_s;
+    *instant_s = 0.5 * (inner_cut_s + kept_s);
+    const double denominator = sw * stt - st * st;
+    if (used >= 2 && std::abs(denominator) > 0.0) {
+      const double slope = (sw * str - st * sr) / denominator;
+      const double intercept = (sr - slope * st) / sw;
+      // Away from the flight the residual grows: the slope has that sign.
+      if (back ? slope > 0.0 : slope < 0.0) {
+        // Kept between the last free frame and the first supported one: with
+        // noisy poses the extrapolation beyond them is not to be trusted.
+        *instant_s = std::clamp(-intercept / slope, std::min(kept_s, inner_cut_s),
+                                std::max(kept_s, inner_cut_s));
+      }
+    }
+  }
+  return cut;
+}
+
 // Sets the honest-number flags of a measured jump (JumpMetricsOptions).
 void FlagLowConfidence(const BodySeries& series, const JumpMetricsOptions& options,
                        JumpMetrics* jump) {
@@ -367,6 +468,12 @@ void FlagLowConfidence(const BodySeries& series, const JumpMetricsOptions& optio
   }
   if (jump->landing_method == InstantMethod::kThresholdCrossing) {
     reason("landing instant from the clearance threshold, not the flight");
+  }
+  if (jump->takeoff_method == InstantMethod::kComDeparture) {
+    reason("take-off instant where the COM leaves free fall: the feet left earlier");
+  }
+  if (jump->landing_method == InstantMethod::kComDeparture) {
+    reason("landing instant where the COM leaves free fall: the feet touched later");
   }
   jump->low_confidence = !jump->low_confidence_reasons.empty();
 }
@@ -483,6 +590,19 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
       }
       arc.fit = FitBallistic(times, positions, g);
     }
+    // Noisy poses: end frames whose COM no longer falls freely are cut off
+    // the fit (the feet missed a contact the COM shows).
+    SupportedEnds trimmed;
+    if (noisy) {
+      trimmed.front = TrimSupportedEnd(series, contact, options.liftoff_max_clearance_m, g,
+                                       options.min_flight_frames, /*back=*/false,
+                                       &arcs.front().fit_frames, &arcs.front().fit,
+                                       &trimmed.front_instant_s);
+      trimmed.back = TrimSupportedEnd(series, contact, options.liftoff_max_clearance_m, g,
+                                      options.min_flight_frames, /*back=*/true,
+                                      &arcs.back().fit_frames, &arcs.back().fit,
+                                      &trimmed.back_instant_s);
+    }
     JumpMetrics jump;
     jump.flight_fit = arcs.front().fit;
     jump.landing_fit = arcs.back().fit;
@@ -510,6 +630,16 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
         takeoff_instant ? InstantMethod::kFlightParabola : InstantMethod::kThresholdCrossing;
     jump.landing_method =
         landing_instant ? InstantMethod::kFlightParabola : InstantMethod::kThresholdCrossing;
+    // Where the COM left free fall, the instant is where its support began
+    // (TrimSupportedEnd()).
+    if (trimmed.front > 0) {
+      takeoff_instant = trimmed.front_instant_s;
+      jump.takeoff_method = InstantMethod::kComDeparture;
+    }
+    if (trimmed.back > 0) {
+      landing_instant = trimmed.back_instant_s;
+      jump.landing_method = InstantMethod::kComDeparture;
+    }
     const int lower = std::max(a - search, previous_landing + 1);
     double takeoff_time = takeoff_instant ? *takeoff_instant
                                           : ThresholdInstant(series, contact, a - search,
@@ -535,7 +665,7 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
         break;
     }
     jump.landing_frame = b;
-    for (int k = last_fitted; k < num_frames; ++k) {
+    for (int k = first_fitted; k < num_frames; ++k) {
       if (series.samples[k].time_s >= landing_time - kTimeEpsilonS) {
         jump.landing_frame = k;
         break;

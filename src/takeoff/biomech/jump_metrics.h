@@ -43,6 +43,7 @@ namespace takeoff {
 enum class InstantMethod {
   kFlightParabola,     // from the fitted trajectory and the feet's clearance
   kThresholdCrossing,  // interpolated crossing of the clearance threshold
+  kComDeparture,       // noisy poses: where the COM leaves free fall (feet disagree)
 };
 
 // Options of MeasureJumps().
