@@ -90,6 +90,10 @@ enum Extra {
   kFitResidual,          // RMS of the COM off the ballistic fit, cm
   kComError,             // |COM − truth COM| over the flight frames, cm
   kLowConfidence,        // jumps flagged low_confidence, 0/1 per jump
+  kTakeoffSigned,        // take-off instant error, signed (− = early), ms
+  kLandingSigned,        // landing instant error, signed (+ = late), ms
+  kHeightSigned,         // height error, signed, cm
+  kTakeoffEarly,         // take-off found early, 0/1 per jump
   kNumExtras,
 };
 constexpr const char* kExtraTitles[kNumExtras] = {
@@ -97,8 +101,10 @@ constexpr const char* kExtraTitles[kNumExtras] = {
     "take-off instant ms",            "landing instant ms",
     "COM RMS off the fit cm",         "COM vs truth in flight cm",
     "jumps flagged low_confidence %",
+    "take-off instant, signed ms",    "landing instant, signed ms",
+    "height, signed cm",              "take-off found early %",
 };
-constexpr double kExtraScale[kNumExtras] = {1, 1, 1, 1, 1, 1, 100};
+constexpr double kExtraScale[kNumExtras] = {1, 1, 1, 1, 1, 1, 100, 1, 1, 1, 100};
 
 int MetricIndex(const char* name) {
   for (int i = 0; i < takeoff::eval::kNumJumpMetrics; ++i) {
@@ -200,10 +206,14 @@ void ScoreClip(const fs::path& clip, const takeoff::io::AnalysisFile& truth,
     }
     if (const auto e = jump.errors[MetricIndex("takeoff_time_s")]) {
       extra(kTakeoffInstant, 1000.0 * std::abs(*e));
+      extra(kTakeoffSigned, 1000.0 * *e);
+      extra(kTakeoffEarly, *e < 0.0 ? 1.0 : 0.0);
     }
     if (const auto e = jump.errors[MetricIndex("landing_time_s")]) {
       extra(kLandingInstant, 1000.0 * std::abs(*e));
+      extra(kLandingSigned, 1000.0 * *e);
     }
+    if (const auto e = jump.errors[MetricIndex("height_m")]) extra(kHeightSigned, 100.0 * *e);
     const takeoff::JumpMetrics& m = result.jumps.jumps.at(*jump.result_index);
     extra(kFitResidual, 100.0 * m.flight_fit.rms_residual_m);
     extra(kLowConfidence, m.low_confidence ? 1.0 : 0.0);
