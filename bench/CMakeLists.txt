@@ -18,6 +18,9 @@ endif()
 if(TARGET takeoff_pipeline AND TARGET takeoff_recognize)
   add_executable(recognize_accuracy recognize_accuracy.cc)
   target_link_libraries(recognize_accuracy PRIVATE takeoff::pipeline takeoff::recognize takeoff_warnings)
+  # How well tracked poses measure each recognizer feature (recognize_feature_noise --analysis-dir D out/devset).
+  add_executable(recognize_feature_noise recognize_feature_noise.cc)
+  target_link_libraries(recognize_feature_noise PRIVATE takeoff::pipeline takeoff::recognize takeoff_warnings)
 endif()
 # The learned keypoint detector alone over the development set (a plain program: cue_accuracy out/devset).
 if(TARGET takeoff_cue)

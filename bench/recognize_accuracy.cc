@@ -1,6 +1,8 @@
 // Skill recognition accuracy over held-apart clips (never used for training):
-// skill accuracy, the confusion matrix, the skill error rate (substitutions,
-// deletions and insertions over the truth jumps, as a word error rate), and
+// skill accuracy, the confusion matrix, the paper's skill error rate (joint
+// angles lost or off by more than a tolerance over the joint angles of the
+// truth's jumps), the jump error rate (substitutions, deletions and
+// insertions over the truth jumps, as a word error rate), and
 // the phase boundary errors in frames, for authored and motion-capture clips
 // separately.
 //
@@ -9,7 +11,10 @@
 //   CLIPS           folder of clips, each CLIPS/<name>/truth.json (e.g. out/devset)
 //   --model         a model file (default: the shipped data/models/recognizer.json)
 //   --analysis-dir  poses to recognise from: DIR/<name>/analysis.json or DIR/<name>.json
-//                   (e.g. a tracker's output); default: the truth poses themselves
+//                   or CLIPS/<name>/DIR/analysis.json (recognize_make_tracked_set.sh's
+//                   `tracked`) (e.g. a tracker's output); default: the truth poses themselves
+//   --angle-tolerance-deg  a joint angle off by more than T degrees is a tracking error
+//                   in the paper's skill error rate (default 10)
 //   --noise-m       adds Gaussian noise of SIGMA metres to every keypoint and COM of
 //                   every frame (fixed seed), a stand-in for tracking error
 // Every jump's skill is recognised from the poses alone (the truth's skills
@@ -45,7 +50,15 @@ struct Group {
   std::vector<Boundary> boundaries = {
       {"start", {}}, {"push start", {}}, {"takeoff", {}}, {"landing", {}}, {"end", {}}};
   int phase_frames = 0, phase_agree = 0;
+  // The paper's skill error rate: joint angles of the truth's jump frames
+  // (start to end) that the poses miss (lost frame, undefined angle) or get
+  // wrong by more than the tolerance, over all of them.
+  long angles = 0, angle_errors = 0;
+  double angle_abs_error_deg = 0.0;  // sum over the angles the poses have
+  long angles_measured = 0;
 };
+
+double angle_tolerance_deg = 10.0;
 
 // First frame of `phase` in [from, to], or -1.
 int64_t FirstOf(const io::AnalysisFile& f, io::Phase phase, int64_t from, int64_t to) {
@@ -60,9 +73,16 @@ void PrintGroup(const std::string& title, const Group& g) {
   if (g.truth_jumps == 0) return;
   std::printf("skill accuracy          %.1f %% (%d / %d)\n", 100.0 * g.correct / g.truth_jumps,
               g.correct, g.truth_jumps);
-  std::printf("skill error rate        %.1f %% (S %d + D %d + I %d) / N %d\n",
+  std::printf("jump error rate (WER)   %.1f %% (S %d + D %d + I %d) / N %d\n",
               100.0 * (g.substitutions + g.deletions + g.insertions) / g.truth_jumps,
               g.substitutions, g.deletions, g.insertions, g.truth_jumps);
+  if (g.angles > 0) {
+    std::printf(
+        "paper's skill error rate %.1f %% (%ld of %ld joint angles of the jump frames lost or "
+        "off by > %.0f deg; mean |error| %.1f deg)\n",
+        100.0 * g.angle_errors / g.angles, g.angle_errors, g.angles, angle_tolerance_deg,
+        g.angles_measured ? g.angle_abs_error_deg / g.angles_measured : 0.0);
+  }
   std::printf("phase agreement         %.1f %% of frames\n",
               g.phase_frames ? 100.0 * g.phase_agree / g.phase_frames : 0.0);
   for (const Boundary& b : g.boundaries) {
@@ -105,6 +125,8 @@ int main(int argc, char** argv) {
       analysis_dir = argv[++i];
     } else if (a == "--noise-m" && i + 1 < argc) {
       noise_m = std::stod(argv[++i]);
+    } else if (a == "--angle-tolerance-deg" && i + 1 < argc) {
+      angle_tolerance_deg = std::stod(argv[++i]);
     } else if (a == "--no-unknown-test") {
       unknown_test = false;
     } else if (clips.empty() && a[0] != '-') {
@@ -112,7 +134,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: recognize_accuracy [--model M] [--analysis-dir D] [--noise-m S] "
-                   "[--no-unknown-test] CLIPS\n");
+                   "[--angle-tolerance-deg T] [--no-unknown-test] CLIPS\n");
       return 2;
     }
   }
@@ -155,6 +177,7 @@ int main(int argc, char** argv) {
       if (!analysis_dir.empty()) {
         std::filesystem::path p = std::filesystem::path(analysis_dir) / name / "analysis.json";
         if (!std::filesystem::exists(p)) p = std::filesystem::path(analysis_dir) / (name + ".json");
+        if (!std::filesystem::exists(p)) p = dir / analysis_dir / "analysis.json";
         if (!std::filesystem::exists(p)) {
           std::printf("%-28s (no analysis, skipped)\n", name.c_str());
           continue;
@@ -230,6 +253,32 @@ int main(int argc, char** argv) {
           std::printf("%-28s %-20s %-20s %5.2f (inserted)\n", name.c_str(), "-",
                       std::string(io::SkillName(out.jumps[k].skill)).c_str(),
                       out.jumps[k].skill_confidence);
+        }
+      }
+      // Joint angles of the truth's jump frames against the poses'.
+      {
+        std::map<int64_t, const io::FrameRecord*> out_frame;
+        for (const io::FrameRecord& f : out.frames) out_frame[f.frame] = &f;
+        for (const io::FrameRecord& f : truth.frames) {
+          bool in_jump = false;
+          for (const io::JumpRecord& tj : truth.jumps) {
+            in_jump = in_jump || (f.frame >= tj.start_frame && f.frame <= tj.end_frame);
+          }
+          if (!in_jump) continue;
+          const auto it = out_frame.find(f.frame);
+          for (const auto& [angle, value] : f.joint_angles_deg) {
+            ++g.angles;
+            const io::FrameRecord* o = it == out_frame.end() ? nullptr : it->second;
+            const auto v = o ? o->joint_angles_deg.find(angle) : f.joint_angles_deg.end();
+            if (!o || v == o->joint_angles_deg.end() || !std::isfinite(v->second)) {
+              ++g.angle_errors;
+              continue;
+            }
+            const double e = std::abs(v->second - value);
+            ++g.angles_measured;
+            g.angle_abs_error_deg += e;
+            if (e > angle_tolerance_deg) ++g.angle_errors;
+          }
         }
       }
       // Per-frame phase agreement over the frames both files have.

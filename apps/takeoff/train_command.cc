@@ -1,5 +1,6 @@
 // `takeoff train`: trains the skill recognizer (docs/recognition.md) from
-// every */truth.json below a folder and writes the model file atomically.
+// every */truth.json below a folder (and, with --poses, the tracker's poses of
+// those clips under the truth's labels) and writes the model file atomically.
 // Supervised and deterministic: the same files give the same bytes.
 
 #include <algorithm>
@@ -23,6 +24,8 @@ namespace {
 struct TrainFlags {
   std::string clips;  // folder searched for truth.json files
   std::string out;    // model file to write
+  std::string poses;  // also train on <clip>/<poses>/analysis.json with the truth's labels
+  bool phantom_flights_unknown = false;  // tracked flights matching no truth jump are `unknown`
 };
 
 // Every truth.json below `dir`, sorted by path (so the order never depends on the file system).
@@ -51,6 +54,11 @@ int RunTrain(const TrainFlags& flags, const GlobalFlags& global) {
     const io::AnalysisFile truth = io::ReadAnalysisFile(file.string());
     const std::string name = std::filesystem::relative(file.parent_path(), flags.clips).string();
     sequences.push_back(pipeline::LabelledSequenceFromFile(truth, name));
+    if (flags.poses.empty()) continue;
+    const std::filesystem::path tracked = file.parent_path() / flags.poses / "analysis.json";
+    if (!std::filesystem::exists(tracked)) continue;
+    sequences.push_back(pipeline::LabelledSequenceFromTrackedFile(
+        io::ReadAnalysisFile(tracked.string()), truth, name, flags.phantom_flights_unknown));
   }
   recognize::TrainingSummary summary;
   const recognize::RecognizerModel model =
@@ -72,6 +80,12 @@ Subcommand AddTrainCommand(CLI::App& parent, const GlobalFlags& global) {
   app->add_option("--clips", flags->clips, "Folder searched (recursively) for truth.json files")
       ->required();
   app->add_option("--out", flags->out, "Model file to write (JSON, atomically)")->required();
+  app->add_option("--poses", flags->poses,
+                  "Also train on each clip's tracked poses, CLIP/POSES/analysis.json (from "
+                  "takeoff analyze), with the labels of CLIP/truth.json");
+  app->add_flag("--phantom-flights-unknown", flags->phantom_flights_unknown,
+                "With --poses: flights found in the tracked poses that match no truth jump "
+                "train the unknown class");
   return Subcommand{app, [flags, &global] { return RunTrain(*flags, global); }};
 }
 

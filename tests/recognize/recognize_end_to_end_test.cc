@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <utility>
 
 #include "takeoff/io/analysis_file.h"
 #include "takeoff/pipeline/pose_analysis.h"
@@ -184,6 +185,47 @@ TEST(Features, InvariantToHeadingPositionAndBodySize) {
   }
 }
 
+// A tracker that swaps the athlete's left and right now and then (one frame
+// here, a run of frames there) must not make the trunk seem to twist: the
+// rotation rates, and every other feature, are those of the unswapped poses.
+TEST(Features, LeftRightSwapsOfATrackerDoNotReadAsRotation) {
+  const io::AnalysisFile truth = Truth(io::Skill::kBackTuckSalto, 781);
+  const BodySeries series = pipeline::BodySeriesFromAnalysisFile(truth, truth.video.fps);
+  BodySeries swapped = series;
+  const auto swap = [](BodySample* s) {
+    for (auto [l, r] : {std::pair{Keypoint::kLeftHip, Keypoint::kRightHip},
+                        {Keypoint::kLeftKnee, Keypoint::kRightKnee},
+                        {Keypoint::kLeftAnkle, Keypoint::kRightAnkle},
+                        {Keypoint::kLeftToe, Keypoint::kRightToe},
+                        {Keypoint::kLeftShoulder, Keypoint::kRightShoulder},
+                        {Keypoint::kLeftElbow, Keypoint::kRightElbow},
+                        {Keypoint::kLeftWrist, Keypoint::kRightWrist}}) {
+      std::swap(s->keypoints_in_world[static_cast<int>(l)],
+                s->keypoints_in_world[static_cast<int>(r)]);
+    }
+  };
+  const int n = swapped.size();
+  ASSERT_GT(n, 60);
+  swap(&swapped.samples[20]);
+  for (int f = 40; f < 50; ++f) swap(&swapped.samples[f]);  // inside or around the flight
+  const recognize::FeatureSeries a = recognize::ComputeFeatures(series);
+  const recognize::FeatureSeries b = recognize::ComputeFeatures(swapped);
+  for (int f = 0; f < recognize::kNumFeatures; ++f) {
+    ASSERT_LT((a.values.row(f) - b.values.row(f)).cwiseAbs().maxCoeff(),
+              1e-6 * (1.0 + a.values.row(f).cwiseAbs().maxCoeff()))
+        << recognize::kFeatureNames[f];
+  }
+  // And the same when every frame is swapped (the feet decide which way is forward).
+  BodySeries mirrored = series;
+  for (int f = 0; f < n; ++f) swap(&mirrored.samples[f]);
+  const recognize::FeatureSeries c = recognize::ComputeFeatures(mirrored);
+  for (int f = 0; f < recognize::kNumFeatures; ++f) {
+    ASSERT_LT((a.values.row(f) - c.values.row(f)).cwiseAbs().maxCoeff(),
+              1e-6 * (1.0 + a.values.row(f).cwiseAbs().maxCoeff()))
+        << recognize::kFeatureNames[f];
+  }
+}
+
 TEST(RecognizeOffline, FindsTheJumpsOfALongSequenceWithoutBiomech) {
   const io::AnalysisFile truth =
       Concatenate(Truth(io::Skill::kPikeJump, 777), Truth(io::Skill::kStandingLongJump, 778));
@@ -216,6 +258,60 @@ TEST(RecognizeWithFlights, FlightTooShortForEveryChainIsAnUnknownFlight) {
   EXPECT_EQ(r.phases[5], Phase::kFlight);
   EXPECT_NE(r.phases[3], Phase::kFlight);
   EXPECT_NE(r.phases[6], Phase::kFlight);
+}
+
+// Noise can lift a tracked athlete's feet for a frame or two right before a
+// jump: flights so close together that no landing, crouch and take-off fit
+// between them. The real jump must still get its skill and the phases come
+// out (they used to fail as a whole, every jump of the clip `unknown`).
+TEST(RecognizeWithFlights, FlightsTooCloseForThePhaseChainsStillGetTheirSkills) {
+  const io::AnalysisFile truth = Truth(io::Skill::kPikeJump, 782);
+  const recognize::FeatureSeries features =
+      recognize::ComputeFeatures(pipeline::BodySeriesFromAnalysisFile(truth, truth.video.fps));
+  ASSERT_EQ(truth.jumps.size(), 1u);
+  const int takeoff = static_cast<int>(truth.jumps[0].takeoff_frame);
+  const int landing = static_cast<int>(truth.jumps[0].landing_frame);
+  ASSERT_GT(takeoff, 8);
+  // A phantom flight ending one frame before the real take-off.
+  const recognize::Recognition r = recognize::RecognizeWithFlights(
+      *recognize::ShippedModel(), features, {{takeoff - 8, takeoff - 1}, {takeoff, landing}});
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_EQ(r.jumps.size(), 2u);
+  EXPECT_EQ(r.jumps[1].skill, "pike_jump");
+  for (int t = takeoff + 1; t < landing; ++t) EXPECT_EQ(r.phases[t], Phase::kFlight) << t;
+  EXPECT_NE(r.phases[takeoff], Phase::kFlight);
+  EXPECT_NE(r.phases[landing], Phase::kFlight);
+}
+
+// Training pairs: a tracker's poses with the truth's labels, each truth jump
+// on the flight biomech finds in those poses, a flight matching no truth jump
+// left out or labelled unknown.
+TEST(LabelledSequenceFromTrackedFile, TakesBiomechsFlightAndTheTruthsSkill) {
+  const io::AnalysisFile truth = Truth(io::Skill::kTuckJump, 783);
+  io::AnalysisFile tracked = truth;
+  tracked.jumps.clear();
+  for (io::FrameRecord& f : tracked.frames) f.phase = io::Phase::kOther;
+  // Lift the whole body 20 cm for frames 3-6: a phantom flight far from the jump.
+  ASSERT_GT(truth.jumps[0].takeoff_frame, 20);
+  for (io::FrameRecord& f : tracked.frames) {
+    if (f.frame < 3 || f.frame > 6) continue;
+    for (Eigen::Vector3d& p : *f.keypoints_3d) p.z() += 0.2;
+    f.com->z() += 0.2;
+  }
+  const recognize::LabelledSequence plain =
+      pipeline::LabelledSequenceFromTrackedFile(tracked, truth, "tuck");
+  ASSERT_EQ(plain.jumps.size(), 1u);
+  EXPECT_EQ(plain.jumps[0].skill, "tuck_jump");
+  EXPECT_NEAR(plain.jumps[0].takeoff_frame, truth.jumps[0].takeoff_frame, 1);
+  EXPECT_NEAR(plain.jumps[0].landing_frame, truth.jumps[0].landing_frame, 1);
+  ASSERT_EQ(plain.phases.size(), truth.frames.size());
+  EXPECT_EQ(plain.phases[truth.jumps[0].takeoff_frame + 2], Phase::kFlight);
+  const recognize::LabelledSequence with_phantom =
+      pipeline::LabelledSequenceFromTrackedFile(tracked, truth, "tuck", true);
+  ASSERT_EQ(with_phantom.jumps.size(), 2u);
+  EXPECT_EQ(with_phantom.jumps[0].skill, "unknown");
+  EXPECT_LT(with_phantom.jumps[0].landing_frame, 10);
+  EXPECT_EQ(with_phantom.jumps[1].skill, "tuck_jump");
 }
 
 TEST(OnlineRecognizer, AgreesWithOfflineDecodingAfterItsLag) {

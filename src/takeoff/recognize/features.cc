@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "takeoff/body/joint_angles.h"
 #include "takeoff/core/error.h"
@@ -62,6 +63,69 @@ double Quantile(std::vector<double> v, double q) {
   return v[k];
 }
 
+// A tracker may swap the athlete's left and right from one frame to the next,
+// which turns the trunk frame by half a turn about its long axis (a twist of
+// 180° in one frame) and turns the pelvis frame that hip flexion is measured
+// in. The hip line is kept continuous instead: a frame is relabelled (its
+// left and right swapped) wherever its hip line would turn by more than 90°
+// from the previous valid frame's, i.e. faster than any twist at these frame
+// rates. Which side is left is then decided by the feet, whose labels do
+// not matter here: the trunk frame's forward axis must point the way the
+// toes do (ankle to toe, both feet together) in most frames, else every
+// frame's labels are exchanged. Turns the frames' orientations accordingly
+// and returns which frames to relabel.
+std::vector<bool> MakeLateralAxisContinuous(
+    const BodySeries& series, std::vector<std::optional<Eigen::Quaterniond>>* frames) {
+  const Eigen::Quaterniond half_turn(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+  std::vector<bool> relabel(frames->size(), false);
+  std::optional<Eigen::Vector3d> previous;
+  int flipped = 0, total = 0;
+  for (size_t f = 0; f < frames->size(); ++f) {
+    std::optional<Eigen::Quaterniond>& q = (*frames)[f];
+    if (!q) continue;
+    const Eigen::Vector3d y = *q * Eigen::Vector3d::UnitY();
+    if (previous && y.dot(*previous) < 0.0) {
+      *q = (*q * half_turn).normalized();
+      relabel[f] = true;
+    }
+    previous = *q * Eigen::Vector3d::UnitY();
+    const BodySample& s = series.samples[f];
+    const Eigen::Vector3d toes = s.at(Keypoint::kLeftToe) - s.at(Keypoint::kLeftAnkle) +
+                                 s.at(Keypoint::kRightToe) - s.at(Keypoint::kRightAnkle);
+    const double along = (*q * Eigen::Vector3d::UnitX()).dot(toes);
+    if (along != 0.0) ++total;
+    if (along < 0.0) ++flipped;
+  }
+  if (2 * flipped > total) {
+    for (size_t f = 0; f < frames->size(); ++f) {
+      if (!(*frames)[f]) continue;
+      (*frames)[f] = (*(*frames)[f] * half_turn).normalized();
+      relabel[f] = !relabel[f];
+    }
+  }
+  return relabel;
+}
+
+// `s` with its left and right keypoints exchanged.
+BodySample Relabelled(const BodySample& s) {
+  BodySample out = s;
+  constexpr std::array<std::pair<Keypoint, Keypoint>, 7> kPairs = {{
+      {Keypoint::kLeftHip, Keypoint::kRightHip},
+      {Keypoint::kLeftKnee, Keypoint::kRightKnee},
+      {Keypoint::kLeftAnkle, Keypoint::kRightAnkle},
+      {Keypoint::kLeftToe, Keypoint::kRightToe},
+      {Keypoint::kLeftShoulder, Keypoint::kRightShoulder},
+      {Keypoint::kLeftElbow, Keypoint::kRightElbow},
+      {Keypoint::kLeftWrist, Keypoint::kRightWrist},
+  }};
+  for (const auto& [l, r] : kPairs) {
+    std::swap(out.keypoints_in_world[static_cast<int>(l)],
+              out.keypoints_in_world[static_cast<int>(r)]);
+  }
+  out.world_from_body.reset();
+  return out;
+}
+
 constexpr std::array<Keypoint, 4> kFeet = {Keypoint::kLeftAnkle, Keypoint::kLeftToe,
                                            Keypoint::kRightAnkle, Keypoint::kRightToe};
 
@@ -103,14 +167,25 @@ FeatureSeries ComputeFeatures(const BodySeries& series, const FeatureOptions& op
 
   // Which frames are usable: valid and with a trunk frame.
   std::vector<std::optional<Eigen::Quaterniond>> world_from_body(n);
-  std::vector<double> lengths;
-  std::array<std::vector<double>, 4> foot_heights;
   for (int f = 0; f < n; ++f) {
     const BodySample& s = series.samples[f];
     if (!s.valid) continue;
     world_from_body[f] = WorldFromBody(s);
-    if (!world_from_body[f]) continue;
-    out.valid[f] = true;
+    out.valid[f] = world_from_body[f].has_value();
+  }
+  const std::vector<bool> relabel = MakeLateralAxisContinuous(series, &world_from_body);
+  // The samples as used: left and right consistent over the series.
+  auto sample_at = [&](int f, BodySample* scratch) -> const BodySample& {
+    if (!relabel[f]) return series.samples[f];
+    *scratch = Relabelled(series.samples[f]);
+    return *scratch;
+  };
+  BodySample scratch;
+  std::vector<double> lengths;
+  std::array<std::vector<double>, 4> foot_heights;
+  for (int f = 0; f < n; ++f) {
+    if (!out.valid[f]) continue;
+    const BodySample& s = sample_at(f, &scratch);
     lengths.push_back(BodyLength(s));
     for (int k = 0; k < 4; ++k) foot_heights[k].push_back(s.at(kFeet[k]).z());
   }
@@ -123,7 +198,7 @@ FeatureSeries ComputeFeatures(const BodySeries& series, const FeatureOptions& op
   Eigen::MatrixXd raw = Eigen::MatrixXd::Zero(kNumRaw, n);
   for (int f = 0; f < n; ++f) {
     if (!out.valid[f]) continue;
-    const BodySample& s = series.samples[f];
+    const BodySample& s = sample_at(f, &scratch);
     raw.col(f).segment<3>(kRawComX) = s.com_in_world / length;
     const ReportedAnglesDeg a = JointAnglesDegFromKeypoints(s.keypoints_in_world);
     auto mean = [&](ReportedAngle l, ReportedAngle r) {
@@ -163,9 +238,9 @@ FeatureSeries ComputeFeatures(const BodySeries& series, const FeatureOptions& op
       const Eigen::AngleAxisd aa(relative.normalized());
       const Eigen::Vector3d omega = aa.axis() * aa.angle() * series.fps / (next - prev);
       raw(kRawSomersault, f) =
-          -omega.y();  // body y is the athlete's left: + about it pitches forward
-      raw(kRawTwist, f) = std::abs(omega.z());
-      raw(kRawSide, f) = std::abs(omega.x());
+          -omega.y();                 // body y is the athlete's left: + about it pitches forward
+      raw(kRawTwist, f) = omega.z();  // signed here, magnitude after smoothing
+      raw(kRawSide, f) = omega.x();
     }
   }
 
@@ -196,8 +271,8 @@ FeatureSeries ComputeFeatures(const BodySeries& series, const FeatureOptions& op
     col(static_cast<int>(Feature::kShoulderFlexion)) = value(kRawShoulder);
     col(static_cast<int>(Feature::kElbowFlexion)) = value(kRawElbow);
     col(static_cast<int>(Feature::kSomersaultRate)) = value(kRawSomersault);
-    col(static_cast<int>(Feature::kTwistRate)) = value(kRawTwist);
-    col(static_cast<int>(Feature::kSideRotationRate)) = value(kRawSide);
+    col(static_cast<int>(Feature::kTwistRate)) = std::abs(value(kRawTwist));
+    col(static_cast<int>(Feature::kSideRotationRate)) = std::abs(value(kRawSide));
     col(static_cast<int>(Feature::kFootClearance)) = value(kRawFoot);
     col(static_cast<int>(Feature::kHandHeight)) = value(kRawHand);
     col(static_cast<int>(Feature::kKneeFlexionRate)) = first(kRawKnee);

@@ -21,6 +21,14 @@ std::vector<bool> FlightStates(const RecognizerModel& model) {
   return flight;
 }
 
+// `chain` with probability `epsilon` spread over every transition (rows still sum to one).
+MarkovChain AnyTransition(MarkovChain chain, double epsilon) {
+  const double n = chain.size();
+  chain.log_transition =
+      ((1.0 - epsilon) * chain.log_transition.array().exp() + epsilon / n).log().matrix();
+  return chain;
+}
+
 double Logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
 // Classifies one flight from its per-chain scores.
@@ -147,7 +155,14 @@ Recognition RecognizeWithFlights(const RecognizerModel& model, const FeatureSeri
       if (!allowed) e(i, t) = kNegInf;
     }
   }
-  const ViterbiResult path = Viterbi(BuildNetwork(model, features.fps), e);
+  ViterbiResult path = Viterbi(BuildNetwork(model, features.fps), e);
+  if (path.states.empty()) {
+    // Flights too close together for the phase chains between them (a
+    // tracker's noise lifts the feet for a frame or two): decode again with
+    // every transition allowed at a tiny probability, so that the phases
+    // still follow the evidence and each jump keeps the skill its flight gave.
+    path = Viterbi(AnyTransition(BuildNetwork(model, features.fps), 1e-9), e);
+  }
   if (path.states.empty()) {
     r.message = "no state sequence fits the constraints";
     return r;
