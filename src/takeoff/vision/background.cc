@@ -302,7 +302,6 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
       if (resolved[p] != 0) offer_neighbours(p);
     }
     std::vector<float> cluster(n);
-    std::vector<int> member(n);
     const float unseen_d2 = options_.never_seen_sigmas * options_.never_seen_sigmas * 3.0f;
     while (!queue.empty()) {
       const auto [key, p] = queue.top();
@@ -336,23 +335,20 @@ BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
         }
         ++unseen;
       } else {
-        // The median of the samples that agree with the chosen one in all
-        // three channels (one cluster of colours: agreeing channel by
-        // channel would mix the channels of different colours, such as two
-        // stripes of a shirt and the trousers, into a colour never seen).
+        // The median of the samples that agree with the chosen one, channel
+        // by channel. (Agreement in all three channels at once was tried:
+        // on the real clip sports2d-demo it put the athlete's dark torso
+        // into the background, a ghost that the following then kept.)
         const int best = best_sample[p];
-        int m = 0;
-        for (int k = 0; k < n; ++k) {
-          bool agrees = true;
-          for (int c = 0; c < 3; ++c) {
-            agrees = agrees && std::abs(data[k][3 * p + c] - data[best][3 * p + c]) <=
-                                   options_.change_sigmas * ref_sigma[c];
-          }
-          if (agrees) member[m++] = k;
-        }
         for (int c = 0; c < 3; ++c) {
           const int i = 3 * p + c;
-          for (int j = 0; j < m; ++j) cluster[j] = data[member[j]][i];
+          const float centre = data[best][i];
+          int m = 0;
+          for (int k = 0; k < n; ++k) {
+            if (std::abs(data[k][i] - centre) <= options_.change_sigmas * ref_sigma[c]) {
+              cluster[m++] = data[k][i];
+            }
+          }
           out[i] = MedianOf(cluster.data(), m);
           sig[i] = std::max(ref_sigma[c], 0.7f * global_sigma[c]);
         }
