@@ -29,6 +29,8 @@ void ParticleFilterOptions::Check() const {
   CheckOption(airborne_rotation_factor >= 1, "filter.airborne_rotation_factor",
               airborne_rotation_factor, "must be >= 1");
   CheckOption(prior_sigmas > 0, "filter.prior_sigmas", prior_sigmas, "must be > 0");
+  CheckOption(cue_proposal_every >= 0, "filter.cue_proposal_every", cue_proposal_every, "must be >= 0");
+  cue_proposal.Check();
   fit.Check();
 }
 
@@ -172,6 +174,19 @@ void ParticleFilter::Predict(int64_t frame) {
   });
 }
 
+void ParticleFilter::ProposeFromCue(const FrameTarget& target) {
+  const int every = options_.cue_proposal_every;
+  if (every <= 0 || target.keypoints() == nullptr || target.keypoints()->empty()) return;
+  const int n = options_.num_particles;
+  ParallelFor(n, kChunk, options_.num_threads, [&](int, int begin, int end) {
+    for (int i = std::max(begin, 1); i < end; ++i) {  // the elite stays
+      if (i % every != every - 1) continue;
+      AimLimbsAtCue(scorer_.skeleton(), scorer_.camera(), *target.keypoints(), options_.cue_proposal,
+                    &particles_[i].pose);
+    }
+  });
+}
+
 void ParticleFilter::Perturb(int64_t frame, int round, int first, int count, double scale) {
   const int n = options_.num_particles;
   ParallelFor(n, kChunk, options_.num_threads, [&](int, int begin, int end) {
@@ -242,6 +257,7 @@ void ParticleFilter::Step(int64_t frame, const FrameTarget& target) {
   const int n = options_.num_particles;
   if (parents_.size() != static_cast<size_t>(n)) parents_.resize(n);
   Predict(frame);
+  ProposeFromCue(target);
   Weigh(target);
   Resample(frame, 0);
   int round = 1;

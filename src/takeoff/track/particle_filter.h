@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "takeoff/track/cue_proposal.h"
 #include "takeoff/track/local_fit.h"
 #include "takeoff/track/pose_scorer.h"
 
@@ -45,6 +46,11 @@ struct ParticleFilterOptions {
   double velocity_gain = 0.5;     // velocity += gain (last step - velocity), (0, 1]
   double prior_sigmas = 2.5;      // motion prior width in process-noise units, > 0
   LocalFitOptions fit;
+  // Every this many particles one (not the elite) has its limbs re-aimed at
+  // the keypoint detector's joints after the prediction (cue_proposal.h),
+  // when the frame has detections; 0: none.
+  int cue_proposal_every = 4;
+  CueProposalOptions cue_proposal;
   void Check() const;  // throws InvalidOptions naming the field
 };
 
@@ -91,6 +97,7 @@ class ParticleFilter {
   };
 
   void Predict(int64_t frame);
+  void ProposeFromCue(const FrameTarget& target);
   void Perturb(int64_t frame, int round, int first, int count, double scale);
   void Weigh(const FrameTarget& target);
   void Resample(int64_t frame, int round);
