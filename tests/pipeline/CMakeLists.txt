@@ -3,3 +3,7 @@ takeoff_add_test(pipeline_test
   LINK takeoff::pipeline)
 # The end-to-end test runs the built program.
 add_dependencies(pipeline_test takeoff)
+# Its own program: it replaces the global operator new to measure peak memory.
+takeoff_add_test(pipeline_memory_test
+  SOURCES long_analysis_test.cc
+  LINK takeoff::pipeline takeoff::report)

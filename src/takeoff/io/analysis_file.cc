@@ -335,6 +335,82 @@ Json JumpToJson(const JumpRecord& jump) {
 
 std::string Compact(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
+// Label of the write-side checks' messages.
+const std::string kToWrite = "analysis to write";
+
+// What we write must be what we read: parses `text`, one piece of the file,
+// and runs the reader's `read` on it as if it stood at `path` (".frames[3]").
+// NaN (written as null) and out-of-range values are bugs of the caller,
+// caught here rather than by the next reader.
+template <typename Read>
+void CheckPiece(const std::string& text, std::string path, Read read) {
+  try {
+    const Json piece = internal::ParseJsonText(text, kToWrite);
+    read(JsonCursor::AtPath(piece, kToWrite, std::move(path)));
+  } catch (const InputError& e) {
+    throw LogicError(std::string("refusing to write an invalid analysis: ") + e.what());
+  }
+}
+
+// Emits the text of `a` to `out(std::string_view)` piece by piece (the header,
+// then one frame or one jump at a time), each piece checked by the reader
+// (CheckPiece) before it is emitted: memory holds one frame's text, never the
+// whole file's. One frame and one jump per line: readable, diffable, and far
+// smaller than a fully indented dump.
+template <typename Out>
+void EmitAnalysis(const AnalysisFile& a, Out&& out) {
+  if (a.version != 1) {
+    throw LogicError("refusing to write an invalid analysis: " + kToWrite +
+                     ": .version must be 1 (the only version this program reads), got " +
+                     std::to_string(a.version));
+  }
+  Json keypoints = Json::array();
+  for (const std::string_view name : kKeypointNames) keypoints.push_back(name);
+  const std::string video = Compact(Json{{"path", a.video.path},     {"fps", a.video.fps},
+                                         {"width", a.video.width},   {"height", a.video.height},
+                                         {"frames", a.video.frames}});
+  CheckPiece(video, ".video", [](const JsonCursor& c) { ReadVideo(c); });
+  const std::string camera = Compact(internal::CameraToJson(a.camera));
+  CheckPiece(camera, ".camera", [](const JsonCursor& c) {
+    if (!internal::CameraFromJson(c).pose) c.Field("pose");  // throws "... .camera.pose is missing"
+  });
+  const std::string athlete = Compact(Json{{"height_m", a.athlete.height_m},
+                                           {"mass_kg", a.athlete.mass_kg},
+                                           {"sex", SexName(a.athlete.sex)}});
+  CheckPiece(athlete, ".athlete", [](const JsonCursor& c) { ReadAthlete(c); });
+  out("{\n");
+  out("  \"format\": " + Compact(AnalysisFormatName(a.format)) + ",\n");
+  out("  \"version\": " + std::to_string(a.version) + ",\n");
+  out("  \"video\": " + video + ",\n");
+  out("  \"camera\": " + camera + ",\n");
+  out("  \"athlete\": " + athlete + ",\n");
+  out("  \"keypoints\": " + Compact(keypoints) + ",\n");
+  out("  \"frames\": [");
+  std::optional<int64_t> previous_frame;
+  for (size_t i = 0; i < a.frames.size(); ++i) {
+    const std::string frame = Compact(FrameToJson(a.frames[i]));
+    CheckPiece(frame, ".frames[" + std::to_string(i) + "]", [&](const JsonCursor& c) {
+      const int64_t number = ReadFrame(c).frame;
+      if (previous_frame && number <= *previous_frame) {
+        c.Field("frame").Fail("greater than the previous frame's " + std::to_string(*previous_frame));
+      }
+      previous_frame = number;
+    });
+    out(i == 0 ? "\n    " : ",\n    ");
+    out(frame);
+  }
+  out(a.frames.empty() ? "],\n" : "\n  ],\n");
+  out("  \"jumps\": [");
+  for (size_t i = 0; i < a.jumps.size(); ++i) {
+    const std::string jump = Compact(JumpToJson(a.jumps[i]));
+    CheckPiece(jump, ".jumps[" + std::to_string(i) + "]", [](const JsonCursor& c) { ReadJump(c); });
+    out(i == 0 ? "\n    " : ",\n    ");
+    out(jump);
+  }
+  out(a.jumps.empty() ? "]\n" : "\n  ]\n");
+  out("}\n");
+}
+
 }  // namespace
 
 std::string_view AnalysisFormatName(AnalysisFormat format) {
@@ -355,46 +431,34 @@ AnalysisFile ReadAnalysisFile(const std::string& path) {
 }
 
 std::string AnalysisToJsonText(const AnalysisFile& a) {
-  Json keypoints = Json::array();
-  for (const std::string_view name : kKeypointNames) keypoints.push_back(name);
-  const Json video{{"path", a.video.path},     {"fps", a.video.fps},
-                   {"width", a.video.width},   {"height", a.video.height},
-                   {"frames", a.video.frames}};
-  const Json athlete{{"height_m", a.athlete.height_m},
-                     {"mass_kg", a.athlete.mass_kg},
-                     {"sex", SexName(a.athlete.sex)}};
-  // One frame and one jump per line: readable, diffable, and far smaller than
-  // a fully indented dump.
-  std::string text = "{\n";
-  text += "  \"format\": " + Compact(AnalysisFormatName(a.format)) + ",\n";
-  text += "  \"version\": " + std::to_string(a.version) + ",\n";
-  text += "  \"video\": " + Compact(video) + ",\n";
-  text += "  \"camera\": " + Compact(internal::CameraToJson(a.camera)) + ",\n";
-  text += "  \"athlete\": " + Compact(athlete) + ",\n";
-  text += "  \"keypoints\": " + Compact(keypoints) + ",\n";
-  text += "  \"frames\": [";
-  for (size_t i = 0; i < a.frames.size(); ++i) {
-    text += (i == 0 ? "\n    " : ",\n    ") + Compact(FrameToJson(a.frames[i]));
-  }
-  text += a.frames.empty() ? "],\n" : "\n  ],\n";
-  text += "  \"jumps\": [";
-  for (size_t i = 0; i < a.jumps.size(); ++i) {
-    text += (i == 0 ? "\n    " : ",\n    ") + Compact(JumpToJson(a.jumps[i]));
-  }
-  text += a.jumps.empty() ? "]\n" : "\n  ]\n";
-  text += "}\n";
-  // What we write must be what we read: NaN (written as null) and out-of-range
-  // values are bugs of the caller, caught here rather than by the next reader.
-  try {
-    ParseAnalysisJson(text, "analysis to write");
-  } catch (const InputError& e) {
-    throw LogicError(std::string("refusing to write an invalid analysis: ") + e.what());
-  }
+  std::string text;
+  EmitAnalysis(a, [&text](std::string_view piece) { text += piece; });
   return text;
 }
 
 void WriteAnalysisFile(const std::string& path, const AnalysisFile& analysis) {
-  WriteFileAtomically(path, AnalysisToJsonText(analysis));
+  // Streamed to the temporary file that becomes `path` only when complete and
+  // checked (atomic_file.h); an invalid piece throws before the rename, and
+  // AtomicFile's destructor removes what was written.
+  // A block is written out before a piece would overflow it, so the buffer
+  // never regrows; a piece longer than a block goes out directly.
+  constexpr size_t kBlockBytes = 1 << 20;
+  AtomicFile file(path);
+  std::string buffer;
+  buffer.reserve(kBlockBytes);
+  EmitAnalysis(analysis, [&](std::string_view piece) {
+    if (buffer.size() + piece.size() > kBlockBytes) {
+      file.Write(buffer);
+      buffer.clear();
+    }
+    if (piece.size() >= kBlockBytes) {
+      file.Write(piece);
+    } else {
+      buffer += piece;
+    }
+  });
+  file.Write(buffer);
+  file.Commit();
 }
 
 }  // namespace takeoff::io

@@ -150,7 +150,10 @@ AnalysisFile ParseAnalysisJson(std::string_view text, const std::string& label =
 // phase-less frame...), since that is a bug in the caller.
 std::string AnalysisToJsonText(const AnalysisFile& analysis);
 
-// Writes the file atomically (see atomic_file.h).
+// Writes the file atomically (see atomic_file.h), the text of
+// AnalysisToJsonText() streamed one frame at a time to the temporary file, so
+// memory holds one frame's text, not the file's; throws LogicError as
+// AnalysisToJsonText() does, and then leaves no file behind.
 void WriteAnalysisFile(const std::string& path, const AnalysisFile& analysis);
 
 }  // namespace takeoff::io

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace takeoff::io::internal {
 
@@ -25,6 +26,11 @@ class JsonCursor {
  public:
   // The root of a document called `label` in messages.
   JsonCursor(const Json& value, const std::string& label) : JsonCursor(value, label, "") {}
+  // A piece of a document parsed on its own (one frame of analysis.json),
+  // named in messages as if it stood at `path` (".frames[3]") of `label`.
+  static JsonCursor AtPath(const Json& value, const std::string& label, std::string path) {
+    return JsonCursor(value, label, std::move(path));
+  }
 
   // A required member of this object.
   JsonCursor Field(std::string_view key) const;

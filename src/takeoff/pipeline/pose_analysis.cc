@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "takeoff/core/check.h"
@@ -205,6 +206,11 @@ BodySeries BodySeriesFromAnalysisFile(const io::AnalysisFile& poses, double fps)
 }
 
 PoseAnalysis AnalyzePoses(const io::AnalysisFile& poses, const PoseAnalysisOptions& options) {
+  io::AnalysisFile copy = poses;
+  return AnalyzePoses(std::move(copy), options);
+}
+
+PoseAnalysis AnalyzePoses(io::AnalysisFile&& poses, const PoseAnalysisOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   options.Check();
   const double fps = options.fps.value_or(poses.video.fps);
@@ -239,7 +245,8 @@ PoseAnalysis AnalyzePoses(const io::AnalysisFile& poses, const PoseAnalysisOptio
   out.video.fps = fps;
   out.camera = poses.camera;
   out.athlete = poses.athlete;
-  out.frames = poses.frames;
+  out.frames = std::move(poses.frames);
+  poses.frames.clear();
   for (io::FrameRecord& frame : out.frames) {
     frame.time_s = frame.frame / fps;
     frame.phase = ToFilePhase(result.jumps.phases.phases.at(frame.frame));
@@ -255,7 +262,7 @@ PoseAnalysis AnalyzePoses(const io::AnalysisFile& poses, const PoseAnalysisOptio
 
   PoseAnalysisSummary& summary = result.summary;
   summary.success = result.jumps.success;
-  summary.num_frames = static_cast<int>(poses.frames.size());
+  summary.num_frames = static_cast<int>(out.frames.size());
   summary.num_valid_frames = result.jumps.num_valid_frames;
   summary.num_jumps = static_cast<int>(out.jumps.size());
   for (const JumpMetrics& jump : result.jumps.jumps) {

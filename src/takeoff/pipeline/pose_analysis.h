@@ -80,4 +80,9 @@ BodySeries BodySeriesFromAnalysisFile(const io::AnalysisFile& poses, double fps)
 // has no fps.
 PoseAnalysis AnalyzePoses(const io::AnalysisFile& poses, const PoseAnalysisOptions& options);
 
+// The same, moving the frames of `poses` into the result instead of copying
+// them (a long video's records are held once, not twice); `poses` is left
+// with no frames.
+PoseAnalysis AnalyzePoses(io::AnalysisFile&& poses, const PoseAnalysisOptions& options);
+
 }  // namespace takeoff::pipeline

@@ -7,6 +7,10 @@
 #include <filesystem>
 #include <memory>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -36,6 +40,19 @@ void VideoAnalysisOptions::Check() const {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Frame records reserved at most up front (a longer video regrows the vector).
+constexpr int64_t kMaxReservedFrames = 1'000'000;
+
+// Hands the pages freed by the tracking pass back to the system. The tracker's
+// worker threads allocate from arenas of their own, which glibc neither
+// reuses for the main thread nor returns by itself, so without this they stay
+// resident under the whole-video passes that follow.
+void ReleaseFreedMemory() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
 
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
@@ -69,11 +86,20 @@ void UseGivenSilhouette(const std::string& dir, int64_t frame, vision::Evidence*
   vision::ReplaceSilhouette(mask, evidence);
 }
 
-}  // namespace
+// What the tracking pass leaves for the whole-video passes: the frame
+// records and the athlete setup, nothing of the images.
+struct TrackingPass {
+  io::VideoProperties properties;
+  std::vector<io::FrameRecord> records;
+  std::optional<AthleteSetup> setup;
+  double tracking_s = 0;
+};
 
-VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions& options) {
-  options.Check();
-  const auto start = Clock::now();
+// Learns the background, then tracks every frame. Everything that holds
+// images (background model, evidence, the detector's slots, the tracker and
+// its lag) lives and dies in here, so none of it is held while the
+// whole-video passes after it run.
+TrackingPass Track(const std::string& video, const VideoAnalysisOptions& options) {
   std::unique_ptr<io::VideoSource> source = io::OpenVideo(video);
   const io::VideoProperties properties = source->properties();
   if (options.camera && (options.camera->image_width != properties.width ||
@@ -86,16 +112,23 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
 
   const auto tracking_start = Clock::now();
   vision::EvidenceExtractor extractor(background, options.evidence);
-  std::optional<AthleteSetup> setup;
+  TrackingPass pass;
+  pass.properties = properties;
+  std::optional<AthleteSetup>& setup = pass.setup;
   std::unique_ptr<Skeleton> skeleton;
   std::unique_ptr<MassModel> masses;
   std::unique_ptr<track::PoseScorer> scorer;
   std::unique_ptr<track::Tracker> tracker;
   std::vector<track::TrackedFrame> finished;
-  std::vector<io::FrameRecord> records;
+  std::vector<io::FrameRecord>& records = pass.records;
+  // One record per frame, kept to the end: reserved once when the container
+  // knows its length (a wrong count only costs a regrowth), so the vector does
+  // not double (and briefly hold two copies) as it grows.
+  if (properties.frame_count > 0) {
+    records.reserve(static_cast<size_t>(std::min<int64_t>(properties.frame_count + 1, kMaxReservedFrames)));
+  }
   double radius_scale = 1.0;
   const double fps = properties.fps;
-
   auto record = [&](const track::TrackedFrame& t) {
     io::FrameRecord r;
     r.frame = t.frame;
@@ -174,11 +207,26 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
     for (const track::TrackedFrame& t : finished) record(t);
   }
   bar.Finish();
-  const double tracking_s = Seconds(tracking_start);
+  pass.tracking_s = Seconds(tracking_start);
   if (source->status() == io::StreamStatus::kFailed) {
     throw InputError(video + ": the video stopped delivering frames after frame " +
                      std::to_string(records.size()));
   }
+  return pass;
+}
+
+}  // namespace
+
+VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions& options) {
+  options.Check();
+  const auto start = Clock::now();
+  TrackingPass pass = Track(video, options);
+  ReleaseFreedMemory();
+  std::vector<io::FrameRecord>& records = pass.records;
+  const std::optional<AthleteSetup>& setup = pass.setup;
+  const double tracking_s = pass.tracking_s;
+  const io::VideoProperties& properties = pass.properties;
+  const double fps = properties.fps;
 
   VideoAnalysis result;
   VideoAnalysisSummary& summary = result.summary;
@@ -202,7 +250,7 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
   poses.athlete.mass_kg = setup->athlete.mass;
   poses.athlete.sex = setup->athlete.sex == Sex::kMale ? io::Sex::kMale : io::Sex::kFemale;
   poses.frames = std::move(records);
-  PoseAnalysis analysis = AnalyzePoses(poses, options.biomech);
+  PoseAnalysis analysis = AnalyzePoses(std::move(poses), options.biomech);
   result.analysis = std::move(analysis.analysis);
   // AnalyzePoses keeps every frame's status and confidence; the format is the analysis's.
   result.analysis.format = io::AnalysisFormat::kAnalysis;

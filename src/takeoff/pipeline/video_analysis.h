@@ -13,8 +13,12 @@
 //      (track/frame_record.h); lost frames carry nothing;
 //   4. the biomechanics of the tracked poses (pose_analysis.h): phases, jumps,
 //      what-if.
-// Memory is bounded by the background samples and the tracker's lag, not by
-// the video's length (the frame records themselves aside).
+// Memory: the tracking pass is bounded by the background samples and the
+// tracker's lag, not by the video's length; everything it holds for images is
+// freed before the whole-video passes (4.) start. What grows with the length
+// is the frame records alone (about 2.3 KB a frame), held once: AnalyzePoses
+// takes them instead of copying them, and analysis.json and the long coach
+// outputs are streamed to their files, never built whole in memory.
 
 #include <functional>
 #include <optional>

@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <numbers>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "takeoff/core/error.h"
 #include "takeoff/io/atomic_file.h"
 #include "takeoff/report/analysis_series.h"
+#include "takeoff/report/streamed_text.h"
 #include "takeoff/report/trc.h"
 
 namespace takeoff::report {
@@ -169,7 +171,11 @@ std::vector<std::string> BvhExportJointNames() {
   return names;
 }
 
-std::string BvhText(const io::AnalysisFile& analysis) {
+namespace {
+
+// Emits the file to `out(std::string_view)`: the hierarchy, then one line per frame.
+template <typename Out>
+void EmitBvh(const io::AnalysisFile& analysis, Out& out) {
   const double fps = analysis.video.fps;
   if (!(fps > 0.0) || !std::isfinite(fps)) {
     throw InputError("the analysis has no frame rate (video.fps = " + std::to_string(fps) + ")");
@@ -236,6 +242,7 @@ std::string BvhText(const io::AnalysisFile& analysis) {
   char frame_time[32];
   std::snprintf(frame_time, sizeof frame_time, "%.8f", 1.0 / fps);
   text += std::string("Frame Time: ") + frame_time + "\n";
+  out(text);
 
   std::vector<Matrix3d> previous(joints.size(), Matrix3d::Identity());
   std::vector<Matrix3d> global;
@@ -253,14 +260,25 @@ std::string BvhText(const io::AnalysisFile& analysis) {
       line += ' ';  // piecewise: `" " + std::string` trips GCC 12's false -Wrestrict
       line += Vec(zxy);
     }
-    text += line + "\n";
+    line += '\n';
+    out(line);
     previous = global;
   }
+}
+
+}  // namespace
+
+std::string BvhText(const io::AnalysisFile& analysis) {
+  std::string text;
+  auto append = [&text](std::string_view piece) { text += piece; };
+  EmitBvh(analysis, append);
   return text;
 }
 
 void WriteBvh(const std::string& path, const io::AnalysisFile& analysis) {
-  io::WriteFileAtomically(path, BvhText(analysis));
+  internal::StreamedText file(path);
+  EmitBvh(analysis, file);
+  file.Commit();
 }
 
 }  // namespace takeoff::report

@@ -3,12 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string_view>
 #include <vector>
 
 #include "takeoff/body/joint_angles.h"
 #include "takeoff/io/atomic_file.h"
 #include "takeoff/motion/motion_vector.h"
 #include "takeoff/report/analysis_series.h"
+#include "takeoff/report/streamed_text.h"
 
 namespace takeoff::report {
 namespace {
@@ -58,7 +60,11 @@ std::vector<std::string> FramesCsvColumns() {
   return columns;
 }
 
-std::string FramesCsvText(const io::AnalysisFile& analysis, const FramesCsvOptions& options) {
+namespace {
+
+// Emits the CSV to `out(std::string_view)` one line at a time.
+template <typename Out>
+void EmitFramesCsv(const io::AnalysisFile& analysis, const FramesCsvOptions& options, Out& out) {
   options.Check();
   const FrameTable table(analysis);
   const BodySeries series = BodySeriesOf(analysis, table);
@@ -66,15 +72,15 @@ std::string FramesCsvText(const io::AnalysisFile& analysis, const FramesCsvOptio
   const SignalDerivatives& d = motion.derivatives;
   const std::vector<Channel> channels = Channels();
 
-  std::string text;
+  std::string line;
   const std::vector<std::string> columns = FramesCsvColumns();
   for (size_t i = 0; i < columns.size(); ++i) {
-    if (i > 0) text.push_back(',');
-    text += columns[i];
+    if (i > 0) line.push_back(',');
+    line += columns[i];
   }
-  text.push_back('\n');
+  line.push_back('\n');
+  out(line);
 
-  std::string line;
   for (int64_t k = 0; k < table.num_frames(); ++k) {
     const io::FrameRecord* frame = table.at(k);
     line = std::to_string(k);
@@ -94,14 +100,24 @@ std::string FramesCsvText(const io::AnalysisFile& analysis, const FramesCsvOptio
       AppendNumber(d.second_valid[k] ? d.second(row, col) * scale : nan, &line);
     }
     line.push_back('\n');
-    text += line;
+    out(line);
   }
+}
+
+}  // namespace
+
+std::string FramesCsvText(const io::AnalysisFile& analysis, const FramesCsvOptions& options) {
+  std::string text;
+  auto append = [&text](std::string_view piece) { text += piece; };
+  EmitFramesCsv(analysis, options, append);
   return text;
 }
 
 void WriteFramesCsv(const std::string& path, const io::AnalysisFile& analysis,
                     const FramesCsvOptions& options) {
-  io::WriteFileAtomically(path, FramesCsvText(analysis, options));
+  internal::StreamedText file(path);
+  EmitFramesCsv(analysis, options, file);
+  file.Commit();
 }
 
 }  // namespace takeoff::report

@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <string_view>
 
 #include "takeoff/core/error.h"
 #include "takeoff/io/atomic_file.h"
 #include "takeoff/report/analysis_series.h"
+#include "takeoff/report/streamed_text.h"
 
 namespace takeoff::report {
 namespace {
@@ -59,7 +61,11 @@ int ParseInt(const std::string& cell, const std::string& label, int line,
 Eigen::Vector3d OpenSimFromWorld(const Eigen::Vector3d& p) { return {p.x(), p.z(), -p.y()}; }
 Eigen::Vector3d WorldFromOpenSim(const Eigen::Vector3d& p) { return {p.x(), -p.z(), p.y()}; }
 
-std::string TrcText(const io::AnalysisFile& analysis, const std::string& file_name) {
+namespace {
+
+// Emits the file to `out(std::string_view)`: the header, then one line per frame.
+template <typename Out>
+void EmitTrc(const io::AnalysisFile& analysis, const std::string& file_name, Out& out) {
   const double fps = analysis.video.fps;
   if (!(fps > 0.0) || !std::isfinite(fps)) {
     throw InputError("the analysis has no frame rate (video.fps = " + std::to_string(fps) + ")");
@@ -88,8 +94,9 @@ std::string TrcText(const io::AnalysisFile& analysis, const std::string& file_na
     }
   }
   text += names + "\n" + axes + "\n\n";
+  out(text);
   for (int64_t k = 0; k < table.num_frames(); ++k) {
-    text += std::to_string(k + 1) + "\t" + Number(static_cast<double>(k) / fps);
+    text = std::to_string(k + 1) + "\t" + Number(static_cast<double>(k) / fps);
     const io::FrameRecord* frame = table.at(k);
     const bool usable = frame != nullptr && UsablePose(*frame);
     for (int m = 0; m < kNumKeypoints; ++m) {
@@ -104,12 +111,23 @@ std::string TrcText(const io::AnalysisFile& analysis, const std::string& file_na
       }
     }
     text += "\n";
+    out(text);
   }
+}
+
+}  // namespace
+
+std::string TrcText(const io::AnalysisFile& analysis, const std::string& file_name) {
+  std::string text;
+  auto append = [&text](std::string_view piece) { text += piece; };
+  EmitTrc(analysis, file_name, append);
   return text;
 }
 
 void WriteTrc(const std::string& path, const io::AnalysisFile& analysis) {
-  io::WriteFileAtomically(path, TrcText(analysis, std::filesystem::path(path).filename().string()));
+  internal::StreamedText file(path);
+  EmitTrc(analysis, std::filesystem::path(path).filename().string(), file);
+  file.Commit();
 }
 
 TrcFile ParseTrc(const std::string& text, const std::string& label) {
