@@ -62,11 +62,15 @@ struct LimbPixels {
   std::optional<Eigen::Vector2d> end;
 };
 
+LimbPixels Project(const Camera& camera, const SegmentPoses& world_from_segment, const Limb& limb) {
+  return {camera.Project(world_from_segment[static_cast<int>(limb.middle)].translation),
+          camera.Project(world_from_segment[static_cast<int>(limb.end)].translation)};
+}
+
 LimbPixels Project(const Skeleton& skeleton, const Camera& camera, const Pose& pose, const Limb& limb) {
   SegmentPoses world_from_segment;
   ForwardKinematics(skeleton, pose, &world_from_segment);
-  return {camera.Project(world_from_segment[static_cast<int>(limb.middle)].translation),
-          camera.Project(world_from_segment[static_cast<int>(limb.end)].translation)};
+  return Project(camera, world_from_segment, limb);
 }
 
 // Largest image distance of a limb's joints to its targets (missing ones count nothing).
@@ -164,8 +168,10 @@ int AimLimbsAtCue(const Skeleton& skeleton, const Camera& camera, const Keypoint
     // clearly nearer (half the squared distance), so a proposal keeps the
     // sides the motion had; when the pose cannot tell (its two limbs
     // together), the detector's labels.
-    const LimbPixels at_left = Project(skeleton, camera, *pose, left);
-    const LimbPixels at_right = Project(skeleton, camera, *pose, right);
+    SegmentPoses world_from_segment;  // one pass of the kinematics for both limbs
+    ForwardKinematics(skeleton, *pose, &world_from_segment);
+    const LimbPixels at_left = Project(camera, world_from_segment, left);
+    const LimbPixels at_right = Project(camera, world_from_segment, right);
     const double straight = Mismatch(at_left, detected_left) + Mismatch(at_right, detected_right);
     const double crossed = Mismatch(at_left, detected_right) + Mismatch(at_right, detected_left);
     const bool swap = crossed + options.min_miss_px * options.min_miss_px < 0.5 * straight;
