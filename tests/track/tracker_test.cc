@@ -251,6 +251,35 @@ TEST(PoseScorer, WithoutACueTheCostIsUnchanged) {
   EXPECT_EQ(target.keypoints(), nullptr);
 }
 
+// The support term alone: the cost of a body lifted `lift` metres off the
+// floor with the term, minus the same without it.
+double SupportCost(const World& world, const FrameTarget& target, double lift) {
+  Pose pose = TruePose(world);
+  pose.root_position.z() += lift;
+  ScoringOptions off;
+  off.support_weight = 0;
+  const PoseScorer without(world.skeleton, world.solids, world.camera, off);
+  return world.scorer.Cost(pose, target, MotionPrior()) - without.Cost(pose, target, MotionPrior());
+}
+
+TEST(PoseScorer, TheFloorHoldsAStandingBodyFirmlyButAFlightOnlyWeakly) {
+  const World world;
+  const Pose truth = TruePose(world);
+  vision::Evidence evidence;
+  DrawEvidence(world, &truth, &evidence);
+  FrameTarget target;
+  target.Prepare(evidence, 160);
+  EXPECT_NEAR(SupportCost(world, target, 0.0), 0.0, 1e-9);  // standing on the floor: free
+  // A few centimetres off the floor cost as much as several pixels of misfit...
+  const double near = SupportCost(world, target, 0.05);
+  EXPECT_GT(near, 20.0);
+  EXPECT_GT(SupportCost(world, target, 0.02), 2.0);
+  // ...while in flight another 5 cm cost far less: the tail is heavy.
+  const double far = SupportCost(world, target, 0.45) - SupportCost(world, target, 0.40);
+  EXPECT_GT(far, 0.0);
+  EXPECT_LT(far, 0.3 * near);
+}
+
 TEST(PoseScorer, TheCueDrawsJointsToTheDetectionsAndASwapCostsOnlyThePenalty) {
   const World world;
   const Pose truth = TruePose(world);

@@ -20,6 +20,7 @@ void ScoringOptions::Check() const {
   CheckOption(equilibrium_weight >= 0, "scoring.equilibrium_weight", equilibrium_weight, "must be >= 0");
   CheckOption(floor_sigma_m > 0, "scoring.floor_sigma_m", floor_sigma_m, "must be > 0");
   CheckOption(support_sigma_m > 0, "scoring.support_sigma_m", support_sigma_m, "must be > 0");
+  CheckOption(support_weight >= 0, "scoring.support_weight", support_weight, "must be >= 0");
   CheckOption(min_head_height_m >= 0, "scoring.min_head_height_m", min_head_height_m, "must be >= 0");
   CheckOption(shutter >= 0 && shutter <= 1, "scoring.shutter", shutter, "must be in [0, 1]");
   CheckOption(cue_weight >= 0, "scoring.cue_weight", cue_weight, "must be >= 0");
@@ -273,8 +274,11 @@ double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const 
     for (int i = 0; i < kNumPoseDofs; ++i) residuals[n++] = 0;
   }
   // Floor: nothing below it (strong), and the lowest point of the feet and
-  // hands drawn weakly towards it (the body stands on something unless the
-  // image says otherwise: this ties the depth in stance).
+  // hands drawn towards it, Cauchy-robust: a quadratic pull within a few
+  // centimetres (the body stands on something unless the image says
+  // otherwise: this ties the depth in stance, where a weak pull let standing
+  // feet float 10-20 cm above the floor), growing only logarithmically
+  // beyond, so a flight costs every airborne particle about the same.
   const double ankle_height = skeleton_.dimension(Dimension::kAnkleHeight);
   double lowest = 1e9;
   for (Segment foot : {Segment::kLeftFoot, Segment::kRightFoot}) {
@@ -293,7 +297,8 @@ double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const 
     lowest = std::min(lowest, z);
     residuals[n++] = std::max(0.0, -z) / options_.floor_sigma_m;
   }
-  residuals[n++] = std::max(0.0, lowest) / options_.support_sigma_m;
+  const double clearance = std::max(0.0, lowest) / options_.support_sigma_m;
+  residuals[n++] = std::sqrt(options_.support_weight * std::log1p(clearance * clearance));
   // The head stays well off the floor (no skill lands on it): this rules out
   // the upside-down body that fits an upright silhouette as well.
   const double head_z = (world_from_segment[static_cast<int>(Segment::kHead)] *

@@ -26,7 +26,10 @@
 //   priors   the joints' Gaussian equilibria (skeleton.h), the motion prior
 //            (distance from the predicted pose in units of the process
 //            noise), feet and hands above the floor, and the lowest of them
-//            weakly drawn to it.
+//            drawn to it by a heavy-tailed (Cauchy) pull: firm within a few
+//            centimetres (a standing body is on the floor, which ties its
+//            depth along the viewing ray), growing only logarithmically
+//            beyond, so a flight is not pulled down hard.
 //
 // Distances are clamped (a far miss costs no more than a near one, so one
 // wrong limb does not swamp the rest). Everything is fixed-size: scoring
@@ -55,7 +58,8 @@ struct ScoringOptions {
   int cover_samples = 160;        // silhouette pixels sampled per frame, 16..kMaxCoverSamples
   double equilibrium_weight = 1.0;  // weight of the joint equilibria, >= 0
   double floor_sigma_m = 0.01;    // feet or hands below the floor, metres, > 0
-  double support_sigma_m = 0.1;   // lowest foot or hand point above the floor, metres, > 0
+  double support_sigma_m = 0.03;  // lowest foot or hand point above the floor: scale of the pull, metres, > 0
+  double support_weight = 25.0;   // its cost is weight * log(1 + (height / sigma)^2), >= 0
   double min_head_height_m = 0.3; // head centre below this height is penalised, metres, >= 0
   float shutter = 0.5f;           // exposure as a fraction of the frame time, for the smear, [0, 1]
   float cue_weight = 30.0f;       // weight of one detected joint at full score, >= 0
