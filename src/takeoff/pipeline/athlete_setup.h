@@ -5,7 +5,8 @@
 // from camera.json, or is estimated from the silhouette's box (a level
 // camera, the default field of view when there is no camera.json); the
 // stature is the given one, or measured on the box when the camera pose is
-// known; the mass is the given one, or the sex's default scaled with the
+// known (the box grown to the head and feet a keypoint detector sees, when
+// the silhouette misses them: a still head learned into the background); the mass is the given one, or the sex's default scaled with the
 // stature squared (a constant body-mass index).
 
 #include <optional>
@@ -15,6 +16,7 @@
 #include "takeoff/body/anthropometry.h"
 #include "takeoff/geom/camera.h"
 #include "takeoff/io/camera_file.h"
+#include "takeoff/track/keypoint_evidence.h"
 #include "takeoff/vision/evidence.h"
 
 namespace takeoff::pipeline {
@@ -38,7 +40,19 @@ struct AthleteSetup {
 };
 
 // The setup from `evidence`, or nullopt when its silhouette is not a whole
-// upright athlete (none, cut by the border, too small, or a box no camera fits).
-std::optional<AthleteSetup> AthleteSetupFrom(const vision::Evidence& evidence, const AthleteSetupInput& input);
+// upright athlete (none, cut by the border, too small, or a box no camera
+// fits). `keypoints`, when given, is a detector's view of the same frame.
+std::optional<AthleteSetup> AthleteSetupFrom(const vision::Evidence& evidence, const AthleteSetupInput& input,
+                                             const track::KeypointEvidence* keypoints = nullptr);
+
+// The athlete's box grown to what an upright body's detected keypoints say
+// it spans: the vertex above the nose and the soles below the ankles, at
+// an adult's proportions (the vertex 10 % and the soles 4.5 % of the
+// nose-to-ankle height beyond them), where the box falls short of that by
+// more than 8 % of the height (a whole silhouette is the better measure; the
+// ratios vary from body to body). `box` when the detector is unsure of the nose or
+// both ankles, or the body is not upright (nose, shoulders, hips, ankles
+// not in that order from the top). Never smaller than `box`.
+cv::Rect WholeBodyBox(const cv::Rect& box, const track::KeypointEvidence* keypoints);
 
 }  // namespace takeoff::pipeline

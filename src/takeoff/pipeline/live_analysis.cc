@@ -420,15 +420,17 @@ LiveSummary LiveSession::Run() {
       while (window_.size() > window_frames_) window_.pop_front();
     } else {
       extractor_->Compute(held.image, &evidence_);
+      // The detector runs before the setup, which reads it for the stature.
+      const bool detected =
+          options_.keypoints != nullptr && (tracker_ || !evidence_.status.no_person) &&
+          options_.keypoints->Detect(stamp.index, held.image, CueHint(evidence_, tracker_.get()), &keypoints_);
       if (!tracker_) {
         setup_ = AthleteSetupFrom(evidence_, {options_.camera, options_.stature_m, options_.mass_kg, options_.sex,
-                                              options_.tracker.min_height_px, cv::Size(width_, height_)});
+                                              options_.tracker.min_height_px, cv::Size(width_, height_)},
+                                  detected ? &keypoints_ : nullptr);
         if (setup_) StartTracker();
       }
       if (tracker_) {
-        const bool detected =
-            options_.keypoints != nullptr &&
-            options_.keypoints->Detect(stamp.index, held.image, CueHint(evidence_, tracker_.get()), &keypoints_);
         tracker_->Push(stamp.index, evidence_, &finished_, detected ? &keypoints_ : nullptr);
       } else {
         track::TrackedFrame t;

@@ -171,7 +171,7 @@ TrackingPass Track(const std::string& video, const VideoAnalysisOptions& options
     if (ahead) slot.detected = ahead->Wait();
     Slot& next = slots[1 - current];
     const bool have_next = read(&next);
-    if (!tracker) setup = AthleteSetupFrom(slot.evidence, setup_input);
+    if (!tracker) setup = AthleteSetupFrom(slot.evidence, setup_input, slot.detected ? &slot.keypoints : nullptr);
     if (setup && !tracker) {
       skeleton = std::make_unique<Skeleton>(DefaultDimensions(setup->athlete));
       masses = std::make_unique<MassModel>(setup->athlete, *skeleton);
