@@ -25,7 +25,12 @@
 // landing instants, COM noise off the ballistic fit, jumps flagged
 // low_confidence).
 //
-// Usage: biomech_accuracy DEVSET_DIR [--analysis-dir DIR]   (e.g. out/devset)
+// Usage: biomech_accuracy DEVSET_DIR [--analysis-dir DIR] [--jumps]   (e.g. out/devset)
+// --jumps adds a line per matched jump: its instants' errors and how they
+// were found, height and speed errors, the fit. The other flags change
+// JumpMetricsOptions for both columns (ablations): --feet-instants
+// (com_instants = false), --min-fall-fraction, --min-kink-gain, --com-search-s,
+// --stance-s.
 
 #include <algorithm>
 #include <array>
@@ -134,6 +139,7 @@ struct Errors {
   std::array<Values, kNumExtras> extras;
   int truth_jumps = 0, matched_jumps = 0, boundaries = 0, boundaries_found = 0;
   int own_boundaries = 0, own_boundaries_found = 0, clips = 0, clips_with_result = 0;
+  int spurious_jumps = 0;  // result jumps matched to no truth jump (phantom flights)
   std::map<std::string, std::tuple<int, int, double, double>> own_by_transition;
 };
 
@@ -157,11 +163,27 @@ bool IsMocap(const fs::path& clip) {
 
 // Biomech on `poses`, scored against `truth`; adds to every accumulator in
 // `sinks` and prints the clip's row.
+// Whether to print one line per matched jump (--jumps).
+bool g_print_jumps = false;
+// Jump metric options of both columns (the defaults unless flags change them).
+takeoff::JumpMetricsOptions g_metrics;
+
+const char* MethodName(takeoff::InstantMethod method) {
+  switch (method) {
+    case takeoff::InstantMethod::kFlightParabola: return "feet";
+    case takeoff::InstantMethod::kThresholdCrossing: return "threshold";
+    case takeoff::InstantMethod::kComDeparture: return "com-departure";
+    case takeoff::InstantMethod::kComKink: return "com-kink";
+  }
+  return "?";
+}
+
 void ScoreClip(const fs::path& clip, const takeoff::io::AnalysisFile& truth,
                const takeoff::io::AnalysisFile& poses, const std::vector<Errors*>& sinks) {
   const takeoff::eval::EvalOptions eval_options;
-  const takeoff::pipeline::PoseAnalysisOptions options;
-  takeoff::pipeline::PoseAnalysisOptions biomech_options;
+  takeoff::pipeline::PoseAnalysisOptions options;
+  options.jumps.metrics = g_metrics;
+  takeoff::pipeline::PoseAnalysisOptions biomech_options = options;
   biomech_options.recognize_skills = false;
   const auto start = std::chrono::steady_clock::now();
   const takeoff::pipeline::PoseAnalysis result = takeoff::pipeline::AnalyzePoses(poses, options);
@@ -185,6 +207,7 @@ void ScoreClip(const fs::path& clip, const takeoff::io::AnalysisFile& truth,
   for (Errors* e : sinks) {
     ++e->clips;
     e->clips_with_result += 1;
+    e->spurious_jumps += eval.num_result_jumps - eval.num_matched_jumps;
   }
   for (const takeoff::eval::JumpEval& jump : eval.jumps) {
     for (Errors* e : sinks) ++e->truth_jumps;
@@ -225,6 +248,21 @@ void ScoreClip(const fs::path& clip, const takeoff::io::AnalysisFile& truth,
       }
     }
     if (const auto mean = com.Mean()) extra(kComError, 100.0 * *mean);
+    if (g_print_jumps) {
+      const double fps = 1.0 / std::max(poses.frames.size() > 1
+                                             ? poses.frames[1].time_s - poses.frames[0].time_s
+                                             : 1.0 / 30.0,
+                                         1e-6);
+      std::printf(
+          "  jump %-24s take-off %+7.1f ms (%s) landing %+7.1f ms (%s) at %.0f fps | height "
+          "%+6.1f cm speed %+5.2f m/s | fit rms %.1f cm, %d frames, %zu result jumps\n",
+          clip.filename().c_str(), 1000.0 * (got.takeoff_time_s - truth_jump.takeoff_time_s),
+          MethodName(m.takeoff_method), 1000.0 * (got.landing_time_s - truth_jump.landing_time_s),
+          MethodName(m.landing_method), fps, 100.0 * (got.height_m - truth_jump.height_m),
+          got.takeoff_speed_mps - truth_jump.takeoff_speed_mps,
+          100.0 * m.flight_fit.rms_residual_m, m.flight_fit.num_samples,
+          result.analysis.jumps.size());
+    }
   }
   for (const takeoff::eval::PhaseBoundaryEval& b : eval.phase_boundaries) {
     for (Errors* e : sinks) ++e->boundaries;
@@ -328,6 +366,8 @@ void PrintSummary(const Errors& truth, const Errors* tracked) {
                 tracked->truth_jumps, tracked->truth_jumps - tracked->matched_jumps,
                 tracked->clips_with_result, tracked->clips);
   }
+  std::printf("\n%-36s %9d %22s", "spurious jumps (matched to none)", truth.spurious_jumps, "");
+  if (tracked) std::printf(" | %9d", tracked->spurious_jumps);
   std::printf("\n%-36s %9d/%-9d %12s", "phase boundaries found", truth.boundaries_found,
               truth.boundaries, "");
   if (tracked) std::printf(" | %9d/%-9d", tracked->boundaries_found, tracked->boundaries);
@@ -346,7 +386,7 @@ void PrintSummary(const Errors& truth, const Errors* tracked) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
-    std::fprintf(stderr, "usage: biomech_accuracy DEVSET_DIR [--analysis-dir DIR]\n");
+    std::fprintf(stderr, "usage: biomech_accuracy DEVSET_DIR [--analysis-dir DIR] [--jumps] [--feet-instants] [--min-fall-fraction F] [--min-kink-gain G] [--com-search-s S] [--stance-s S]\n");
     return 2;
   }
   try {
@@ -355,6 +395,18 @@ int main(int argc, char** argv) {
     for (int a = 2; a < argc; ++a) {
       if (std::strcmp(argv[a], "--analysis-dir") == 0 && a + 1 < argc) {
         analysis_dir = argv[++a];
+      } else if (std::strcmp(argv[a], "--jumps") == 0) {
+        g_print_jumps = true;
+      } else if (std::strcmp(argv[a], "--feet-instants") == 0) {
+        g_metrics.com_instants = false;
+      } else if (std::strcmp(argv[a], "--min-fall-fraction") == 0 && a + 1 < argc) {
+        g_metrics.min_fall_fraction = std::stod(argv[++a]);
+      } else if (std::strcmp(argv[a], "--com-search-s") == 0 && a + 1 < argc) {
+        g_metrics.com_search_time_s = std::stod(argv[++a]);
+      } else if (std::strcmp(argv[a], "--min-kink-gain") == 0 && a + 1 < argc) {
+        g_metrics.min_kink_gain = std::stod(argv[++a]);
+      } else if (std::strcmp(argv[a], "--stance-s") == 0 && a + 1 < argc) {
+        g_metrics.com_flight.stance_time_s = std::stod(argv[++a]);
       } else {
         throw takeoff::InputError(std::string("unknown argument ") + argv[a]);
       }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -140,8 +141,14 @@ TEST(MeasureJumps, StaysWithinToleranceWithNoise) {
                    std::abs(m.takeoff_angle_rad - AngleOf(truth.takeoff_velocity_mps)) * kRadToDeg);
       worst_height = std::max(worst_height, std::abs(m.height_m - truth.height_m));
       worst_distance = std::max(worst_distance, std::abs(m.distance_m - truth.distance_m));
-      ASSERT_LE(std::abs(m.takeoff_frame - truth.takeoff_frame), 1);
-      ASSERT_LE(std::abs(m.landing_frame - truth.landing_frame), 1);
+      ASSERT_LE(std::abs(m.takeoff_frame - truth.takeoff_frame), 1)
+          << "seed " << seed << " noise " << noise_m << ": take-off "
+          << (m.takeoff_time_s - truth.takeoff_time_s) * spec.fps << " frames off, landing "
+          << (m.landing_time_s - truth.landing_time_s) * spec.fps << " methods " << static_cast<int>(m.takeoff_method) << static_cast<int>(m.landing_method);
+      ASSERT_LE(std::abs(m.landing_frame - truth.landing_frame), 1)
+          << "seed " << seed << " noise " << noise_m << ": take-off "
+          << (m.takeoff_time_s - truth.takeoff_time_s) * spec.fps << " frames off, landing "
+          << (m.landing_time_s - truth.landing_time_s) * spec.fps << " methods " << static_cast<int>(m.takeoff_method) << static_cast<int>(m.landing_method);
     }
     // Stated tolerances (docs/biomechanics.md) at 60 fps.
     const double scale = noise_m / 0.01;
@@ -410,6 +417,65 @@ TEST(MeasureJumps, NoisyFeetThatMissTheLandingAreOverruledByTheCom) {
   EXPECT_NEAR(m.landing_time_s, truth.landing_time_s, 3.0 * frame_s);
   EXPECT_NEAR(m.height_m, truth.height_m, 0.02);
   EXPECT_TRUE(m.low_confidence);
+}
+
+}  // namespace
+}  // namespace takeoff
+
+namespace takeoff {
+namespace {
+
+TEST(MeasureJumps, AFootLiftWhileTheComStaysSupportedIsNoJump) {
+  // Tracked-like noise (5 mm); while standing, both feet of the poses lift
+  // 12 cm for 2 frames (a blip) and later for 16 frames (0.27 s, a phantom
+  // flight a tracker's feet can show in a run-up), but the COM stays on the
+  // floor. The real jump after them is the only one.
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    SyntheticSeriesSpec spec;
+    spec.noise_m = 0.005;
+    spec.seed = seed;
+    spec.jumps[0].stand_before_s = 1.2;
+    auto synthetic = MakeSyntheticSeries(spec);
+    BodySeries& series = synthetic.series;
+    for (const auto& [first, count] : {std::pair{6, 2}, std::pair{30, 16}}) {
+      for (int f = first; f < first + count; ++f) {
+        for (const int k : {3, 4, 7, 8}) series.samples[f].keypoints_in_world[k].z() += 0.12;
+      }
+    }
+    const JumpAnalysis analysis = Analyze(series);
+    ASSERT_EQ(analysis.jumps.size(), 1u) << "seed " << seed << ": " << analysis.message;
+    EXPECT_NEAR(analysis.jumps[0].takeoff_time_s, synthetic.truth[0].takeoff_time_s,
+                1.0 / spec.fps)
+        << "seed " << seed;
+  }
+}
+
+TEST(MeasureJumps, RobustFitOfNoisyPosesIgnoresOutlierFrames) {
+  // Noisy poses (5 mm) with three frames in the air whose COM a tracker put
+  // 25 cm off (mostly in depth): the take-off velocity and height stay
+  // within the tolerances of clean noisy poses.
+  double worst_speed = 0.0, worst_height = 0.0;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    SyntheticSeriesSpec spec;
+    spec.noise_m = 0.005;
+    spec.seed = seed;
+    auto synthetic = MakeSyntheticSeries(spec);
+    BodySeries& series = synthetic.series;
+    const auto& truth = synthetic.truth[0];
+    const int middle = (truth.takeoff_frame + truth.landing_frame) / 2;
+    for (const int f : {middle + 2, middle + 3, middle + 4}) {
+      series.samples[f].com_in_world += Eigen::Vector3d(0.05, 0.25, -0.10);
+    }
+    const JumpAnalysis analysis = Analyze(series);
+    ASSERT_EQ(analysis.jumps.size(), 1u) << "seed " << seed << ": " << analysis.message;
+    const JumpMetrics& m = analysis.jumps[0];
+    worst_speed = std::max(worst_speed, (m.takeoff_velocity_mps - truth.takeoff_velocity_mps).norm());
+    worst_height = std::max(worst_height, std::abs(m.height_m - truth.height_m));
+  }
+  std::printf("COM outliers in flight: worst velocity error %.3f m/s, height %.4f m\n",
+              worst_speed, worst_height);
+  EXPECT_LT(worst_speed, 0.1);
+  EXPECT_LT(worst_height, 0.015);
 }
 
 }  // namespace

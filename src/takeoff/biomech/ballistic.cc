@@ -1,5 +1,6 @@
 #include "takeoff/biomech/ballistic.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -69,6 +70,91 @@ BallisticFit FitBallistic(const std::vector<double>& times_s,
   double sum_squares = 0.0;
   for (int i = 0; i < n; ++i)
     sum_squares += (positions_m[i] - fit.PositionAt(times_s[i])).squaredNorm();
+  fit.rms_residual_m = std::sqrt(sum_squares / n);
+  return fit;
+}
+
+void RobustBallisticOptions::Check() const {
+  CheckOption(gravity_mps2 > 0.0, "gravity_mps2", gravity_mps2, "gravity_mps2 > 0");
+  CheckOption(huber_k > 0.0, "huber_k", huber_k, "huber_k > 0");
+  CheckOption(min_scale_m > 0.0, "min_scale_m", min_scale_m, "min_scale_m > 0");
+  CheckOption(iterations >= 1, "iterations", iterations, "iterations >= 1");
+}
+
+BallisticFit FitBallisticRobust(const std::vector<double>& times_s,
+                                const std::vector<Eigen::Vector3d>& positions_m,
+                                const std::vector<double>& weights_in,
+                                const RobustBallisticOptions& options,
+                                std::vector<double>* weights_out) {
+  options.Check();
+  const int n = static_cast<int>(times_s.size());
+  CheckOption(positions_m.size() == times_s.size(), "positions_m.size()",
+              static_cast<double>(positions_m.size()),
+              "positions_m.size() == times_s.size() = " + std::to_string(n));
+  CheckOption(weights_in.size() == times_s.size(), "weights_in.size()",
+              static_cast<double>(weights_in.size()),
+              "weights_in.size() == times_s.size() = " + std::to_string(n));
+  double sum_w = 0.0, sum_wt = 0.0;
+  for (int i = 0; i < n; ++i) {
+    CheckOption(weights_in[i] >= 0.0 && std::isfinite(weights_in[i]), "weights_in[i]",
+                weights_in[i], "weights_in[i] >= 0");
+    sum_w += weights_in[i];
+    sum_wt += weights_in[i] * times_s[i];
+  }
+  CheckOption(sum_w > 0.0, "sum of weights", sum_w, "sum of weights > 0");
+  const double g = options.gravity_mps2;
+  BallisticFit fit;
+  fit.gravity_mps2 = g;
+  fit.num_samples = n;
+  fit.reference_time_s = sum_wt / sum_w;
+  std::vector<double> dt(n), y(n), w(n), residual_abs;
+  residual_abs.reserve(n);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int i = 0; i < n; ++i) {
+      dt[i] = times_s[i] - fit.reference_time_s;
+      y[i] = positions_m[i][axis] + (axis == 2 ? 0.5 * g * dt[i] * dt[i] : 0.0);
+      w[i] = weights_in[i];
+    }
+    double a = 0.0, b = 0.0, scale = options.min_scale_m;
+    for (int pass = 0; pass <= options.iterations; ++pass) {
+      // Weighted least squares of y = a + b dt.
+      double s0 = 0, s1 = 0, s2 = 0, sy = 0, sty = 0;
+      for (int i = 0; i < n; ++i) {
+        s0 += w[i];
+        s1 += w[i] * dt[i];
+        s2 += w[i] * dt[i] * dt[i];
+        sy += w[i] * y[i];
+        sty += w[i] * dt[i] * y[i];
+      }
+      const double determinant = s0 * s2 - s1 * s1;
+      CheckOption(determinant > 1e-12 * s0 * s0, "spread of weighted sample times", determinant,
+                  "samples at 2 or more distinct times with positive weight");
+      a = (s2 * sy - s1 * sty) / determinant;
+      b = (s0 * sty - s1 * sy) / determinant;
+      if (pass == options.iterations) break;
+      // Huber weights from the robust scale of the residuals.
+      residual_abs.clear();
+      for (int i = 0; i < n; ++i) {
+        if (weights_in[i] > 0.0) residual_abs.push_back(std::abs(y[i] - a - b * dt[i]));
+      }
+      const size_t mid = residual_abs.size() / 2;
+      std::nth_element(residual_abs.begin(), residual_abs.begin() + mid, residual_abs.end());
+      scale = std::max(1.4826 * residual_abs[mid], options.min_scale_m);
+      const double threshold = options.huber_k * scale;
+      for (int i = 0; i < n; ++i) {
+        const double r = std::abs(y[i] - a - b * dt[i]);
+        w[i] = weights_in[i] * (r <= threshold ? 1.0 : threshold / r);
+      }
+    }
+    fit.position_m[axis] = a;
+    fit.velocity_mps[axis] = b;
+    fit.robust_scale_m[axis] = scale;
+    if (axis == 2 && weights_out != nullptr) *weights_out = w;
+  }
+  double sum_squares = 0.0;
+  for (int i = 0; i < n; ++i) {
+    sum_squares += (positions_m[i] - fit.PositionAt(times_s[i])).squaredNorm();
+  }
   fit.rms_residual_m = std::sqrt(sum_squares / n);
   return fit;
 }

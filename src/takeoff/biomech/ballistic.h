@@ -23,6 +23,9 @@ struct BallisticFit {
   double gravity_mps2 = kStandardGravityMps2;              // g used
   double rms_residual_m = 0.0;                             // RMS 3D distance of samples to the fit
   int num_samples = 0;                                     // samples fitted
+  // Per axis, the robust standard deviation of the residuals (1.4826 ·
+  // median absolute residual) of FitBallisticRobust(); zero for FitBallistic().
+  Eigen::Vector3d robust_scale_m = Eigen::Vector3d::Zero();
 
   // Position at time t.
   Eigen::Vector3d PositionAt(double time_s) const;
@@ -42,5 +45,31 @@ struct BallisticFit {
 BallisticFit FitBallistic(const std::vector<double>& times_s,
                           const std::vector<Eigen::Vector3d>& positions_m,
                           double gravity_mps2 = kStandardGravityMps2);
+
+// Options of FitBallisticRobust().
+struct RobustBallisticOptions {
+  double gravity_mps2 = kStandardGravityMps2;  // g, fixed; > 0
+  double huber_k = 1.345;     // Huber threshold, in robust standard deviations; > 0
+  double min_scale_m = 0.002;  // floor of the robust noise scale (exact poses); > 0
+  int iterations = 10;         // reweighting passes; >= 1
+  void Check() const;          // throws InvalidOptions naming the field
+};
+
+// The same trajectory fitted to noisy samples with outliers (tracked
+// poses): each axis on its own (x and y lines, z the parabola; a monocular
+// tracker's depth noise is not its height noise) by iteratively reweighted
+// least squares with Huber's loss: a sample's weight is its prior weight
+// `weights_in[i]` (e.g. the tracking confidence; > 0 counts, 0 drops it)
+// times min(1, k σ / |residual|), σ = 1.4826 · the median absolute residual
+// of that axis over the samples of positive weight (at least `min_scale_m`). Without outliers and with
+// equal weights it is FitBallistic(). `weights_out`, when given, receives
+// each sample's final weight of the vertical axis (prior × Huber). Throws
+// InvalidOptions on bad options, sizes that differ, negative weights, or
+// fewer than 2 distinct times of positive weight.
+BallisticFit FitBallisticRobust(const std::vector<double>& times_s,
+                                const std::vector<Eigen::Vector3d>& positions_m,
+                                const std::vector<double>& weights_in,
+                                const RobustBallisticOptions& options,
+                                std::vector<double>* weights_out = nullptr);
 
 }  // namespace takeoff

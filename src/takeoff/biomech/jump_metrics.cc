@@ -8,6 +8,7 @@
 #include <string>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include "takeoff/biomech/rotation.h"
@@ -429,6 +430,208 @@ int TrimSupportedEnd(const BodySeries& series, const FootContactSeries& contact,
   return cut;
 }
 
+// A sample's prior weight in the fits of noisy poses: its tracking
+// confidence (1 for truth poses), in [0, 1].
+double PriorWeight(const BodySample& sample) { return std::clamp(sample.confidence, 0.0, 1.0); }
+
+// Robust ballistic fit of the COM over `frames` (valid), each weighted by
+// its confidence (ballistic.h).
+BallisticFit RobustComFit(const BodySeries& series, const std::vector<int>& frames, double g,
+                          std::vector<double>* huber_weights = nullptr) {
+  std::vector<double> times, weights;
+  std::vector<Eigen::Vector3d> positions;
+  for (const int k : frames) {
+    times.push_back(series.samples[k].time_s);
+    positions.push_back(series.samples[k].com_in_world);
+    weights.push_back(std::max(PriorWeight(series.samples[k]), 1e-3));
+  }
+  RobustBallisticOptions robust;
+  robust.gravity_mps2 = g;
+  return FitBallisticRobust(times, positions, weights, robust, huber_weights);
+}
+
+// How fast the COM over `frames` falls, as a fraction of g (1 in free
+// flight, about 0 on the floor), with its standard error: z = c0 + c1 t +
+// c2 t² fitted by Huber IRLS (prior weights the confidences, σ = 1.4826 ·
+// the median |residual| of the quadratic itself, so a COM that is not
+// ballistic is not judged by a ballistic fit's misfit), fraction = -2 c2 / g,
+// the error in sandwich form. nullopt for fewer than 5 frames.
+struct FallFraction {
+  double fraction = 0.0;
+  double standard_error = 0.0;
+};
+std::optional<FallFraction> MeasureFall(const BodySeries& series, const std::vector<int>& frames,
+                                        double g) {
+  const size_t n = frames.size();
+  if (n < 5) return std::nullopt;
+  double mean_t = 0.0;
+  for (const int k : frames) mean_t += series.samples[k].time_s;
+  mean_t /= static_cast<double>(n);
+  std::vector<double> prior(n), weights(n), residuals(n), absolute(n);
+  for (size_t i = 0; i < n; ++i) {
+    prior[i] = std::max(PriorWeight(series.samples[frames[i]]), 1e-3);
+    weights[i] = prior[i];
+  }
+  constexpr double kHuber = 1.345;
+  constexpr double kMinScaleM = 0.002;
+  Eigen::Matrix3d inverse;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  double scale = kMinScaleM;
+  for (int pass = 0; pass < 6; ++pass) {
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < n; ++i) {
+      const BodySample& s = series.samples[frames[i]];
+      const double dt = s.time_s - mean_t;
+      const Eigen::Vector3d x(1.0, dt, dt * dt);
+      normal.noalias() += weights[i] * x * x.transpose();
+      rhs.noalias() += weights[i] * s.com_in_world.z() * x;
+    }
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(normal);
+    if (!lu.isInvertible()) return std::nullopt;
+    inverse = lu.inverse();
+    c = inverse * rhs;
+    for (size_t i = 0; i < n; ++i) {
+      const BodySample& s = series.samples[frames[i]];
+      const double dt = s.time_s - mean_t;
+      residuals[i] = s.com_in_world.z() - (c[0] + c[1] * dt + c[2] * dt * dt);
+      absolute[i] = std::abs(residuals[i]);
+    }
+    std::nth_element(absolute.begin(), absolute.begin() + n / 2, absolute.end());
+    scale = std::max(1.4826 * absolute[n / 2], kMinScaleM);
+    for (size_t i = 0; i < n; ++i) {
+      const double u = std::abs(residuals[i]) / scale;
+      weights[i] = prior[i] * (u <= kHuber ? 1.0 : kHuber / u);
+    }
+  }
+  Eigen::Matrix3d meat = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    const double dt = series.samples[frames[i]].time_s - mean_t;
+    const Eigen::Vector3d x(1.0, dt, dt * dt);
+    meat.noalias() += weights[i] * weights[i] * x * x.transpose();
+  }
+  const double variance = scale * scale * (inverse * meat * inverse)(2, 2);
+  return FallFraction{-2.0 * c.z() / g, 2.0 * std::sqrt(std::max(variance, 0.0)) / g};
+}
+
+// Whether an arc (its fit frames) is a foot lift on the floor rather than a
+// flight (JumpMetricsOptions::min_fall_fraction): its COM is shown to fall
+// slower than min_fraction g (below it, and free fall more than 3 standard
+// errors away), and no half of its frames (the first, the middle or the
+// last) is shown to fall faster than that. A real flight falls freely at
+// least in part, however far off the feet put its ends, and a flight over
+// hands the contact missed (a flic-flac seen as one arc) in its first or
+// last half; a foot lift on the floor nowhere.
+bool IsFootLift(const BodySeries& series, const std::vector<int>& frames, double g,
+                double min_fraction) {
+  const std::optional<FallFraction> whole = MeasureFall(series, frames, g);
+  if (!whole || !(whole->fraction < min_fraction &&
+                  1.0 - whole->fraction > 3.0 * whole->standard_error)) {
+    return false;
+  }
+  const size_t n = frames.size();
+  for (const size_t begin : {size_t{0}, n / 4, n - n / 2}) {
+    const std::vector<int> part(frames.begin() + begin, frames.begin() + begin + n / 2);
+    const std::optional<FallFraction> fall = MeasureFall(series, part, g);
+    if (fall && fall->fraction - 3.0 * fall->standard_error > min_fraction) return false;
+  }
+  return true;
+}
+
+// Noisy poses: the take-off and landing instants from the COM
+// (com_flight.h). `lower` is the first frame the take-off may rest on and
+// `earliest` the first the stance may (after the previous landing), `a`
+// and `b` the feet's last contact frame before and first after the flight
+// (or the innermost frame the free-fall check cut: `a_cut`, `b_cut`),
+// [front_first, front_last] and [back_first, back_last] the airborne frames
+// of the first and last arc (the same for one arc). With hand supports the
+// first arc gives the take-off and the last the landing, each on its own.
+struct ComInstants {
+  std::optional<double> takeoff_s, landing_s;
+};
+ComInstants ComKinkInstants(const BodySeries& series, int earliest, int lower, int a, int b,
+                            bool a_cut, bool b_cut, int front_first, int front_last,
+                            int back_first, int back_last, double noise_m,
+                            const JumpMetricsOptions& options) {
+  const int n = series.size();
+  const double frame_s = 1.0 / series.fps;
+  const double half = std::max(options.com_search_time_s, options.instant_search_frames * frame_s);
+  const double reach = half + std::max(options.com_flight.stance_time_s, 2.0 * frame_s);
+  const bool one_arc = front_first == back_first;
+  auto time = [&](int k) { return series.samples[k].time_s; };
+  auto samples_in = [&](double from_s, double to_s) {
+    std::vector<ComHeightSample> samples;
+    for (int k = std::max(earliest, 0); k < n; ++k) {
+      const BodySample& s = series.samples[k];
+      if (s.time_s > to_s) break;
+      if (!s.valid || s.time_s < from_s || PriorWeight(s) <= 0.0) continue;
+      samples.push_back({s.time_s, s.com_in_world.z(), PriorWeight(s)});
+    }
+    return samples;
+  };
+  // The instants are sought within `half` of the edges `a` and `b`, the
+  // take-off at least `margin` before the arc's highest COM (median of
+  // three frames, so one frame's spike is not the apex), the landing as
+  // long after it.
+  auto apex_time = [&](int first, int last) {
+    double best_z = -std::numeric_limits<double>::infinity();
+    double best_t = 0.5 * (time(first) + time(last));
+    for (int k = first; k <= last; ++k) {
+      double z[3];
+      int m = 0;
+      for (int j = std::max(k - 1, first); j <= std::min(k + 1, last); ++j) {
+        if (series.samples[j].valid) z[m++] = series.samples[j].com_in_world.z();
+      }
+      if (!series.samples[k].valid || m == 0) continue;
+      std::sort(z, z + m);
+      if (z[m / 2] > best_z) {
+        best_z = z[m / 2];
+        best_t = time(k);
+      }
+    }
+    return best_t;
+  };
+  const double margin = std::max(options.com_flight.stance_time_s, 2.0 * frame_s);
+  std::optional<TimeRange> takeoff_range, landing_range;
+  // An end the free-fall check cut (TrimSupportedEnd()) is only refined:
+  // the COM showed its support there, and further in may be another arc
+  // (hands the contact missed).
+  const double before_a = a_cut ? frame_s : half, after_a = a_cut ? 2.0 * frame_s : half;
+  const double before_b = b_cut ? 2.0 * frame_s : half, after_b = b_cut ? frame_s : half;
+  const TimeRange t0{std::max(time(a) - before_a, time(std::max(lower, 0))),
+                     std::min(time(a) + after_a, apex_time(front_first, front_last) - margin)};
+  const TimeRange t1{std::max(time(b) - before_b, apex_time(back_first, back_last) + margin),
+                     std::min(time(b) + after_b, time(n - 1))};
+  if (t0.first <= t0.second) takeoff_range = t0;
+  if (t1.first <= t1.second) landing_range = t1;
+  // An instant is kept only where the stance branch leaves the parabola
+  // with a velocity jump the samples show (JumpMetricsOptions::min_kink_gain).
+  auto sharp = [&](double gain) { return gain > options.min_kink_gain; };
+  ComInstants result;
+  if (one_arc) {
+    if (!takeoff_range || !landing_range) return result;
+    const ComFlightFit fit =
+        FitComFlight(samples_in(t0.first - reach, t1.second + reach), frame_s, takeoff_range,
+                     landing_range, options.com_flight, noise_m);
+    if (!fit.valid) return result;
+    if (getenv("TAKEOFF_DEBUG")) fprintf(stderr, "GAIN %.2f %.2f lift %.2f %.2f scale %.3f t %.2f %.2f\n", fit.takeoff_kink_gain, fit.landing_kink_gain, fit.takeoff_lift_mps, fit.landing_lift_mps, fit.scale_m, fit.takeoff_time_s*series.fps, fit.landing_time_s*series.fps);
+    if (sharp(fit.takeoff_kink_gain)) result.takeoff_s = fit.takeoff_time_s;
+    if (sharp(fit.landing_kink_gain)) result.landing_s = fit.landing_time_s;
+    return result;
+  }
+  if (takeoff_range) {
+    const ComFlightFit fit = FitComFlight(samples_in(t0.first - reach, time(front_last)), frame_s,
+                                          takeoff_range, std::nullopt, options.com_flight, noise_m);
+    if (fit.valid && sharp(fit.takeoff_kink_gain)) result.takeoff_s = fit.takeoff_time_s;
+  }
+  if (landing_range) {
+    const ComFlightFit fit = FitComFlight(samples_in(time(back_first), t1.second + reach),
+                                          frame_s, std::nullopt, landing_range, options.com_flight, noise_m);
+    if (fit.valid && sharp(fit.landing_kink_gain)) result.landing_s = fit.landing_time_s;
+  }
+  return result;
+}
+
 // Sets the honest-number flags of a measured jump (JumpMetricsOptions).
 void FlagLowConfidence(const BodySeries& series, const JumpMetricsOptions& options,
                        JumpMetrics* jump) {
@@ -494,6 +697,12 @@ void JumpMetricsOptions::Check() const {
               "support_tolerance_m >= 0");
   CheckOption(instant_search_frames >= 1, "instant_search_frames", instant_search_frames,
               "instant_search_frames >= 1");
+  CheckOption(com_search_time_s > 0.0, "com_search_time_s", com_search_time_s,
+              "com_search_time_s > 0");
+  com_flight.Check();
+  CheckOption(min_kink_gain >= 0.0, "min_kink_gain", min_kink_gain, "min_kink_gain >= 0");
+  CheckOption(min_fall_fraction >= 0.0 && min_fall_fraction <= 1.0, "min_fall_fraction",
+              min_fall_fraction, "0 <= min_fall_fraction <= 1");
   body.Check();
   CheckOption(min_frame_confidence >= 0.0 && min_frame_confidence <= 1.0, "min_frame_confidence",
               min_frame_confidence, "0 <= min_frame_confidence <= 1");
@@ -519,6 +728,17 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
   // Single-frame kinks need keypoints steadier than the support tolerance;
   // noisier poses take the median over frames instead.
   const bool noisy = FootNoise(series, contact) > 0.5 * options.support_tolerance_m;
+  // The COM's frame-to-frame jitter, the noise its instants are judged by.
+  double com_noise_m = 0.0;
+  if (noisy) {
+    std::vector<double> z(num_frames, 0.0);
+    std::vector<bool> valid(num_frames, false);
+    for (int k = 0; k < num_frames; ++k) {
+      valid[k] = series.samples[k].valid;
+      z[k] = series.samples[k].com_in_world.z();
+    }
+    com_noise_m = ComHeightNoise(z, valid);
+  }
   std::vector<JumpMetrics> jumps;
   int previous_landing = -1;
   int f = 0;
@@ -572,6 +792,15 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
       supports.clear();
     }
     if (static_cast<int>(arcs.front().frames.size()) < options.min_flight_frames) continue;
+    // Both feet plainly off the floor (every foot point above the lift-off
+    // clearance, unsmoothed) on as many frames as a flight needs: the
+    // smoothed contact spreads a blip of one or two frames over more.
+    int feet_up = 0;
+    for (int k = a + 1; k < b; ++k) {
+      const FootContact& c = contact.frames[k];
+      feet_up += c.valid && c.raw_clearance_m >= options.liftoff_min_clearance_m ? 1 : 0;
+    }
+    if (feet_up < options.min_flight_frames) continue;
     for (Arc& arc : arcs) {
       // Fit frames: airborne by height, not merely by foot speed.
       std::vector<int>& fit_frames = arc.fit_frames;
@@ -591,7 +820,15 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
       arc.fit = FitBallistic(times, positions, g);
     }
     // Noisy poses: end frames whose COM no longer falls freely are cut off
-    // the fit (the feet missed a contact the COM shows).
+    // the fit first (the feet missed a contact the COM shows); then the
+    // instants come from the COM, where its stance branches meet its
+    // flight's parabola (com_flight.h), sought around the ends so found,
+    // and the fits cover the frames between them, robustly.
+    const int reach_frames =
+        noisy ? std::max(options.instant_search_frames,
+                         static_cast<int>(std::ceil(options.com_search_time_s * series.fps)))
+              : options.instant_search_frames;
+    const int lower = std::max(a - reach_frames, previous_landing + 1);
     SupportedEnds trimmed;
     if (noisy) {
       trimmed.front = TrimSupportedEnd(series, contact, options.liftoff_max_clearance_m, g,
@@ -603,6 +840,52 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
                                       &arcs.back().fit_frames, &arcs.back().fit,
                                       &trimmed.back_instant_s);
     }
+    ComInstants com;
+    if (noisy && options.com_instants) {
+      const std::vector<int>& front_frames = arcs.front().fit_frames;
+      const std::vector<int>& back_frames = arcs.back().fit_frames;
+      const int edge_a = trimmed.front > 0 ? front_frames.front() - 1 : a;
+      const int edge_b = trimmed.back > 0 ? back_frames.back() + 1 : b;
+      com = ComKinkInstants(series, previous_landing + 1, lower, edge_a, edge_b,
+                            trimmed.front > 0, trimmed.back > 0, front_frames.front(), front_frames.back(), back_frames.front(),
+                            back_frames.back(), com_noise_m, options);
+    }
+    if (noisy) {
+      // Each arc fitted robustly over its frames between the instants found
+      // (or its fit frames where the COM gave none).
+      for (size_t i = 0; i < arcs.size(); ++i) {
+        Arc& arc = arcs[i];
+        const bool first_arc = i == 0, last_arc = i + 1 == arcs.size();
+        const std::optional<double> from = first_arc ? com.takeoff_s : std::nullopt;
+        const std::optional<double> to = last_arc ? com.landing_s : std::nullopt;
+        const double from_s = from.value_or(series.samples[arc.fit_frames.front()].time_s);
+        const double to_s = to.value_or(series.samples[arc.fit_frames.back()].time_s);
+        const int first = from ? lower : arc.fit_frames.front();
+        const int last = to ? num_frames - 1 : arc.fit_frames.back();
+        std::vector<int> frames;
+        for (int k = std::max(first, 0); k <= std::min(last, num_frames - 1); ++k) {
+          const BodySample& s = series.samples[k];
+          if (s.valid && s.time_s >= from_s - 1e-9 && s.time_s <= to_s + 1e-9) frames.push_back(k);
+        }
+        if (static_cast<int>(frames.size()) >= options.min_flight_frames) {
+          arc.fit_frames = frames;
+        } else {
+          if (first_arc) com.takeoff_s.reset();
+          if (last_arc) com.landing_s.reset();
+        }
+        arc.fit = RobustComFit(series, arc.fit_frames, g);
+      }
+      // An end the free-fall check cut keeps its method (the COM overruled
+      // the feet), with the instant the kink refined.
+      if (com.takeoff_s && trimmed.front > 0) trimmed.front_instant_s = *com.takeoff_s;
+      if (com.landing_s && trimmed.back > 0) trimmed.back_instant_s = *com.landing_s;
+    }
+    // A flight whose COM does not fall freely is a foot lift on the floor.
+    bool falls = true;
+    for (const Arc& arc : arcs) {
+      falls = falls && !IsFootLift(series, arc.fit_frames, g, options.min_fall_fraction);
+    }
+    if (!falls) continue;
     JumpMetrics jump;
     jump.flight_fit = arcs.front().fit;
     jump.landing_fit = arcs.back().fit;
@@ -640,7 +923,14 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
       landing_instant = trimmed.back_instant_s;
       jump.landing_method = InstantMethod::kComDeparture;
     }
-    const int lower = std::max(a - search, previous_landing + 1);
+    if (com.takeoff_s && trimmed.front == 0) {
+      takeoff_instant = com.takeoff_s;
+      jump.takeoff_method = InstantMethod::kComKink;
+    }
+    if (com.landing_s && trimmed.back == 0) {
+      landing_instant = com.landing_s;
+      jump.landing_method = InstantMethod::kComKink;
+    }
     double takeoff_time = takeoff_instant ? *takeoff_instant
                                           : ThresholdInstant(series, contact, a - search,
                                                              first_air, true, options);
@@ -650,7 +940,7 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
                                           : ThresholdInstant(series, contact, last_air,
                                                              b + search, false, options);
     landing_time = std::clamp(landing_time, series.samples[last_fitted].time_s,
-                              series.samples[std::min(b + search, num_frames - 1)].time_s);
+                              series.samples[std::min(b + reach_frames, num_frames - 1)].time_s);
     jump.takeoff_time_s = takeoff_time;
     jump.landing_time_s = landing_time;
     jump.flight_time_s = landing_time - takeoff_time;

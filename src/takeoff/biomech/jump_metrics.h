@@ -33,6 +33,7 @@
 
 #include "takeoff/biomech/ballistic.h"
 #include "takeoff/biomech/body_inertia.h"
+#include "takeoff/biomech/com_flight.h"
 #include "takeoff/biomech/contact.h"
 #include "takeoff/biomech/flight_dynamics.h"
 #include "takeoff/motion/body_sample.h"
@@ -44,6 +45,7 @@ enum class InstantMethod {
   kFlightParabola,     // from the fitted trajectory and the feet's clearance
   kThresholdCrossing,  // interpolated crossing of the clearance threshold
   kComDeparture,       // noisy poses: where the COM leaves free fall (feet disagree)
+  kComKink,            // noisy poses: where the COM's stance meets its flight (com_flight.h)
 };
 
 // Options of MeasureJumps().
@@ -57,6 +59,25 @@ struct JumpMetricsOptions {
   // A keypoint within this of its support line (its height and slope on the
   // floor carried over one frame) is still on its support; >= 0.
   double support_tolerance_m = 0.003;
+  // Noisy poses (tracked; foot keypoints noisier than `support_tolerance_m`
+  // allows): the instants come from the COM (com_flight.h), sought this
+  // far either side of the feet's contact edge; > 0.
+  double com_search_time_s = 0.15;
+  bool com_instants = true;  // false: noisy poses too take the feet's instants (older rule)
+  ComFlightOptions com_flight;  // the COM's stance and flight model
+  // The COM marks an instant only where the floor's push (or catch) ends
+  // abruptly: a velocity jump between its stance branch and the flight's
+  // parabola that lowers the robust cost by more than this (σ² units, a
+  // likelihood ratio: 4.5 = 3 σ for one parameter; com_flight.h). A smooth
+  // take-off, whose velocity is continuous and only the acceleration jumps,
+  // departs by (a + g) Δt²/2, a few millimetres a frame: the COM cannot
+  // place it within a frame, and the feet's instant is kept; >= 0.
+  double min_kink_gain = 4.5;
+  // A flight is physical only if its COM falls freely: a candidate whose
+  // COM's fitted vertical acceleration (free, robust) is below
+  // `min_fall_fraction` of g and more than 3 standard errors from g (so the
+  // frames can tell) is a foot lift on the floor, not a jump; in [0, 1].
+  double min_fall_fraction = 0.5;
   BodyInertiaOptions body;  // the athlete's mass and sex, for the rotation dynamics
   // Honest numbers: a jump is flagged low_confidence when a frame it rests on
   // ([takeoff_frame, landing_frame]) is lost or has a confidence below
