@@ -478,5 +478,26 @@ TEST(MeasureJumps, RobustFitOfNoisyPosesIgnoresOutlierFrames) {
   EXPECT_LT(worst_height, 0.015);
 }
 
+TEST(MeasureJumps, OneFrameOfAThrownKneeIsNotTheSplitOfNoisyPoses) {
+  // Noisy poses (5 mm) of a jump with the legs together; on one frame in the
+  // air the tracker throws the left knee 0.4 m forward (a 70° split for that
+  // frame alone). Legs cannot open and close within a frame: the split stays
+  // that of the legs together. With a real split (100°) held over the middle
+  // of the flight, the split is found.
+  for (const double split_deg : {0.0, 100.0}) {
+    SyntheticSeriesSpec spec;
+    spec.noise_m = 0.005;
+    spec.jumps[0].split_rad = split_deg / kRadToDeg;
+    auto synthetic = MakeSyntheticSeries(spec);
+    BodySeries& series = synthetic.series;
+    const auto& truth = synthetic.truth[0];
+    const int spike = truth.takeoff_frame + 5;
+    series.samples[spike].keypoints_in_world[2] += Eigen::Vector3d(0.4, 0.0, 0.3);
+    const JumpAnalysis analysis = Analyze(series);
+    ASSERT_EQ(analysis.jumps.size(), 1u) << analysis.message;
+    EXPECT_NEAR(analysis.jumps[0].max_split_rad * kRadToDeg, split_deg, 5.0) << split_deg;
+  }
+}
+
 }  // namespace
 }  // namespace takeoff

@@ -1018,10 +1018,23 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
         MeasureFlightRotation(series, jump.takeoff_frame, jump.landing_frame);
     jump.somersault_rad = rotation.somersault_rad;
     jump.twist_rad = rotation.twist_rad;
+    // Noisy poses: the split of a frame is the median of it and its valid
+    // neighbours in flight, so one frame's thrown knee (or a left/right
+    // swap the tracker undoes a frame later) is not the jump's split: legs
+    // cannot open and close within a frame.
+    std::vector<double> splits;
     for (int k = jump.takeoff_frame + 1; k < jump.landing_frame; ++k) {
-      if (series.samples[k].valid) {
-        jump.max_split_rad = std::max(jump.max_split_rad, SplitAngle(series.samples[k]));
+      if (series.samples[k].valid) splits.push_back(SplitAngle(series.samples[k]));
+    }
+    for (size_t i = 0; i < splits.size(); ++i) {
+      double split = splits[i];
+      if (noisy && splits.size() >= 3) {
+        const size_t c = std::clamp<size_t>(i, 1, splits.size() - 2);
+        double three[3] = {splits[c - 1], splits[c], splits[c + 1]};
+        std::sort(three, three + 3);
+        split = three[1];
       }
+      jump.max_split_rad = std::max(jump.max_split_rad, split);
     }
     for (int k = jump.takeoff_frame; k >= std::max(lower, 0); --k) {
       if (series.samples[k].valid) {
