@@ -430,6 +430,10 @@ int TrimSupportedEnd(const BodySeries& series, const FootContactSeries& contact,
   return cut;
 }
 
+double MedianOfThree(double a, double b, double c) {
+  return std::max(std::min(a, b), std::min(std::max(a, b), c));
+}
+
 // A sample's prior weight in the fits of noisy poses: its tracking
 // confidence (1 for truth poses), in [0, 1].
 double PriorWeight(const BodySample& sample) { return std::clamp(sample.confidence, 0.0, 1.0); }
@@ -583,9 +587,11 @@ ComInstants ComKinkInstants(const BodySeries& series, int earliest, int lower, i
         if (series.samples[j].valid) z[m++] = series.samples[j].com_in_world.z();
       }
       if (!series.samples[k].valid || m == 0) continue;
-      std::sort(z, z + m);
-      if (z[m / 2] > best_z) {
-        best_z = z[m / 2];
+      // The median of three (of two, the higher; of one, itself).
+      const double middle = m == 3 ? MedianOfThree(z[0], z[1], z[2])
+                                   : (m == 2 ? std::max(z[0], z[1]) : z[0]);
+      if (middle > best_z) {
+        best_z = middle;
         best_t = time(k);
       }
     }
@@ -1030,9 +1036,7 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
       double split = splits[i];
       if (noisy && splits.size() >= 3) {
         const size_t c = std::clamp<size_t>(i, 1, splits.size() - 2);
-        double three[3] = {splits[c - 1], splits[c], splits[c + 1]};
-        std::sort(three, three + 3);
-        split = three[1];
+        split = MedianOfThree(splits[c - 1], splits[c], splits[c + 1]);
       }
       jump.max_split_rad = std::max(jump.max_split_rad, split);
     }
