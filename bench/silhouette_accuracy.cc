@@ -107,6 +107,7 @@ void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* option
       {"max_hole_fraction", &options->max_hole_fraction},
       {"fragment_margin", &options->fragment_margin},
       {"shadow_piece_share", &options->shadow_piece_share},
+      {"appearance_min_samples", &options->appearance_min_samples},
   };
   for (const Field& field : fields) {
     if (name == field.name) {
@@ -116,6 +117,10 @@ void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* option
   }
   if (name == "reclaim_shadow_pieces") {
     options->reclaim_shadow_pieces = value != 0.0f;
+    return;
+  }
+  if (name == "appearance_model") {
+    options->appearance_model = value != 0.0f;
     return;
   }
   if (name == "refine_outline") {

@@ -38,14 +38,14 @@ void MakeFrames(cv::Size size, int count, cv::Mat* scene, std::vector<cv::Mat>* 
   }
 }
 
-// Evidence of one frame; args: width, height.
-void BM_Evidence(benchmark::State& state) {
+// Evidence of one frame with `options`; args: width, height.
+void RunEvidence(benchmark::State& state, const EvidenceOptions& options) {
   cv::setNumThreads(1);
   const cv::Size size(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   cv::Mat scene;
   std::vector<cv::Mat> frames;
   MakeFrames(size, 16, &scene, &frames);
-  EvidenceExtractor extractor(BackgroundModel::FromImage(scene, 2.0f));
+  EvidenceExtractor extractor(BackgroundModel::FromImage(scene, 2.0f), options);
   Evidence evidence;
   for (const cv::Mat& frame : frames) extractor.Compute(frame, &evidence);  // first frames
   size_t i = 0;
@@ -62,7 +62,20 @@ void BM_Evidence(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+void BM_Evidence(benchmark::State& state) { RunEvidence(state, EvidenceOptions()); }
 BENCHMARK(BM_Evidence)->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond);
+
+// The same without the colour models of athlete and shadows (what they cost).
+void BM_EvidenceWithoutAppearance(benchmark::State& state) {
+  EvidenceOptions options;
+  options.appearance_model = false;
+  RunEvidence(state, options);
+}
+BENCHMARK(BM_EvidenceWithoutAppearance)
+    ->Args({320, 240})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond);
 
 // Learning the background from 48 frames (the first pass of `takeoff evidence`).
 void BM_LearnBackground(benchmark::State& state) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "scene.h"
 #include "takeoff/core/error.h"
@@ -186,6 +187,72 @@ TEST(EvidenceExtractor, DarkClothingOfTheBackgroundsHueIsNotShadow) {
   EvidenceExtractor plain(LearnEmpty(scene, rng), options);
   plain.Compute(AddNoise(frame, rng), &evidence);
   EXPECT_LT(cv::countNonZero(evidence.silhouette(shorts)), shorts.area() / 2);
+}
+
+// A person with two legs (torso and head by DrawPerson above them); returns
+// the mask. The gap between the legs is `gap` pixels wide.
+cv::Mat DrawTwoLeggedPerson(cv::Mat* frame, int x, int gap, cv::Scalar colour) {
+  cv::Mat mask = DrawPerson(frame, cv::Rect(x, 20, 16, 40), colour);
+  const int leg = (16 - gap) / 2;
+  cv::Mat legs(frame->size(), CV_8UC1, cv::Scalar(0));
+  cv::rectangle(legs, cv::Rect(x, 60, leg, 26), cv::Scalar(255), -1);
+  cv::rectangle(legs, cv::Rect(x + 16 - leg, 60, leg, 26), cv::Scalar(255), -1);
+  frame->setTo(colour, legs);
+  return mask | legs;
+}
+
+TEST(EvidenceExtractor, ShadowColoursLearnedOverTheClipOutweighTheBorder) {
+  // A cast shadow on the floor between the legs borders the athlete on most
+  // of its outline, so the border rule alone takes it for dark clothing.
+  // Over the frames before, the same shadow lay beside the feet (not
+  // bordering the athlete): its colours are the shadows', not the athlete's.
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(21);
+  const BackgroundModel background = LearnEmpty(scene, rng);
+  const cv::Rect beside(80, 80, 12, 12);
+  const cv::Rect between(66, 72, 4, 14);
+  auto frame_with_shadow = [&](const cv::Rect& shadow) {
+    cv::Mat frame = scene.clone();
+    scene(shadow).convertTo(frame(shadow), CV_8UC3, 0.6);
+    DrawTwoLeggedPerson(&frame, 60, 4, cv::Scalar(40, 30, 200));
+    return AddNoise(frame, rng);
+  };
+  std::vector<cv::Mat> learning;
+  for (int i = 0; i < 12; ++i) learning.push_back(frame_with_shadow(beside));
+  const cv::Mat test = frame_with_shadow(between);
+  auto shadow_pixels_kept = [&](bool appearance_model) {
+    EvidenceOptions options;
+    options.appearance_model = appearance_model;
+    EvidenceExtractor extractor(background, options);
+    Evidence evidence;
+    for (const cv::Mat& frame : learning) extractor.Compute(frame, &evidence);
+    EXPECT_LT(cv::countNonZero(evidence.silhouette(beside)), beside.area() / 10);
+    extractor.Compute(test, &evidence);
+    return cv::countNonZero(evidence.silhouette(between));
+  };
+  EXPECT_LT(shadow_pixels_kept(true), between.area() / 4);
+  // The border rule alone keeps it (the test above is not vacuous).
+  EXPECT_GT(shadow_pixels_kept(false), between.area() / 2);
+}
+
+TEST(EvidenceExtractor, LearnedColoursKeepDarkClothingOfTheBackgroundsHue) {
+  // The dark shorts of DarkClothingOfTheBackgroundsHueIsNotShadow, frame
+  // after frame, with a cast shadow beside the feet: the colour models
+  // learn the shadow, and the shorts stay athlete.
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(22);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  cv::Mat frame = scene.clone();
+  const cv::Rect shadow(90, 82, 14, 12);
+  scene(shadow).convertTo(frame(shadow), CV_8UC3, 0.6);
+  const cv::Mat truth = DrawPerson(&frame, cv::Rect(70, 20, 16, 60));
+  const cv::Rect shorts(72, 45, 12, 10);
+  scene(shorts).convertTo(frame(shorts), CV_8UC3, 0.5);
+  Evidence evidence;
+  for (int i = 0; i < 12; ++i) extractor.Compute(AddNoise(frame, rng), &evidence);
+  EXPECT_GT(cv::countNonZero(evidence.silhouette(shorts)), shorts.area() * 9 / 10);
+  EXPECT_LT(cv::countNonZero(evidence.silhouette(shadow)), shadow.area() / 10);
+  EXPECT_GT(Iou(evidence.silhouette, truth), 0.9);
 }
 
 TEST(EvidenceExtractor, PersonInPiecesIsOneAthlete) {

@@ -21,6 +21,17 @@ constexpr int kMaxGrowth = 4;      // a followed athlete grows at most 4 times f
 constexpr int kFollowFrames = 15;  // frames without a silhouette through which the last one is followed
 constexpr float kSigmoidRange = 15.0f;  // the soft foreground saturates beyond +-15
 constexpr int kSigmoidSteps = 40;       // table entries per unit  // a halo two pixels wide takes two passes
+constexpr int kColourShift = 4;         // colour models: 16 bins per channel
+constexpr int kColourBins = 256 >> kColourShift;
+constexpr float kColourFloor = 1e-4f;   // probability floor of a bin (about 1 / 4096 / 2.4)
+constexpr float kAthleteDepth = 1.0f;   // athlete colours from pixels inside the outline ring
+constexpr float kMaxColourEvidence = 2.0f;  // a pixel's colour log ratio is clamped to +-2 (a
+                                            // piece enclosed by the athlete stays athlete)
+
+int ColourBin(const uint8_t* bgr) {
+  return ((bgr[0] >> kColourShift) * kColourBins + (bgr[1] >> kColourShift)) * kColourBins +
+         (bgr[2] >> kColourShift);
+}
 
 std::string SizeText(const cv::Size& size) {
   return std::to_string(size.width) + "x" + std::to_string(size.height);
@@ -245,6 +256,8 @@ void EvidenceOptions::Check() const {
               max_hole_fraction, "0 <= max_hole_fraction <= 1");
   CheckOption(shadow_piece_share > 0.0f && shadow_piece_share <= 1.0f, "shadow_piece_share",
               shadow_piece_share, "0 < shadow_piece_share <= 1");
+  CheckOption(appearance_min_samples >= 0.0f, "appearance_min_samples", appearance_min_samples,
+              "appearance_min_samples >= 0");
   CheckOption(fragment_margin >= 0.0f, "fragment_margin", fragment_margin, "fragment_margin >= 0");
   CheckOption(max_camera_shift_px > 0.0f, "max_camera_shift_px", max_camera_shift_px,
               "max_camera_shift_px > 0");
@@ -282,12 +295,51 @@ EvidenceExtractor::EvidenceExtractor(const BackgroundModel& background, const Op
     v->reserve(256);
   }
   group_box_.reserve(256);
+  const size_t bins = static_cast<size_t>(kColourBins) * kColourBins * kColourBins;
+  athlete_colours_.assign(bins, 0.0f);
+  shadow_colours_.assign(bins, 0.0f);
+  piece_evidence_.reserve(static_cast<size_t>(size.area()) / 2 + 2);
 }
 
 void EvidenceExtractor::Reset() {
   has_previous_ = false;
   previous_area_ = 0;
   frames_unseen_ = 0;
+  std::fill(athlete_colours_.begin(), athlete_colours_.end(), 0.0f);
+  std::fill(shadow_colours_.begin(), shadow_colours_.end(), 0.0f);
+  athlete_samples_ = 0;
+  shadow_samples_ = 0;
+}
+
+float EvidenceExtractor::AppearanceLogRatio(const uint8_t* bgr) const {
+  const size_t bin = static_cast<size_t>(ColourBin(bgr));
+  const float athlete = athlete_colours_[bin] / athlete_samples_ + kColourFloor;
+  const float shadow = shadow_colours_[bin] / shadow_samples_ + kColourFloor;
+  return std::clamp(std::log(athlete / shadow), -kMaxColourEvidence, kMaxColourEvidence);
+}
+
+void EvidenceExtractor::LearnAppearance(const cv::Mat& bgr, const Evidence& evidence) {
+  // The athlete's colours: the silhouette inside its outline ring (the
+  // outline's pixels are mixed with the background), reclaimed dark clothing
+  // included. (Without the pixels that passed the shadow test, dark shorts
+  // were never athlete colours and the model rejected them: 04 0.784 ->
+  // 0.768.) The shadows' colours are learned in SelectAthlete().
+  const cv::Rect box = evidence.status.athlete_box;
+  if (box.area() == 0) return;
+  const int margin = std::max(box.width, box.height) / 4;
+  const cv::Rect roi = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin,
+                                box.height + 2 * margin) &
+                       cv::Rect(0, 0, bgr.cols, bgr.rows);
+  for (int y = roi.y; y < roi.y + roi.height; ++y) {
+    const uint8_t* in = bgr.ptr<uint8_t>(y);
+    const float* inside = evidence.distance_inside.ptr<float>(y);
+    for (int x = roi.x; x < roi.x + roi.width; ++x) {
+      if (inside[x] > kAthleteDepth) {
+        athlete_colours_[static_cast<size_t>(ColourBin(in + 3 * x))] += 1.0f;
+        athlete_samples_ += 1.0f;
+      }
+    }
+  }
 }
 
 void EvidenceExtractor::UpdateInverseVariance() {
@@ -661,11 +713,21 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
     const int pieces = Label(shadow_(roi), 4, &shadow_labels);
     // keep_ per piece: [borders the athlete, borders the background].
     keep_.assign(static_cast<size_t>(2 * pieces), 0);
+    // With colour models of the athlete and of the cast shadows learned
+    // over the clip, a piece's colours weigh in: the log-likelihood ratio,
+    // averaged over its pixels, is added to the log odds of its border.
+    const bool by_colour = options_.appearance_model &&
+                           athlete_samples_ >= options_.appearance_min_samples &&
+                           shadow_samples_ >= options_.appearance_min_samples &&
+                           athlete_samples_ > 0.0f && shadow_samples_ > 0.0f;
+    piece_evidence_.assign(static_cast<size_t>(pieces), 0.0f);
     for (int y = 0; y < roi.height; ++y) {
       const int* lab = shadow_labels.ptr<int>(y);
+      const uint8_t* in = bgr.ptr<uint8_t>(y + roi.y) + 3 * roi.x;
       for (int x = 0; x < roi.width; ++x) {
         const int l = lab[x];
         if (l == 0) continue;
+        if (by_colour) piece_evidence_[static_cast<size_t>(l)] += AppearanceLogRatio(in + 3 * x);
         const int gx = x + roi.x, gy = y + roi.y;
         const int nx[4] = {gx - 1, gx + 1, gx, gx};
         const int ny[4] = {gy, gy, gy - 1, gy + 1};
@@ -681,9 +743,28 @@ void EvidenceExtractor::SelectAthlete(const cv::Mat& bgr, Evidence* evidence) {
       uint8_t* out = silhouette.ptr<uint8_t>(y + roi.y) + roi.x;
       for (int x = 0; x < roi.width; ++x) {
         const int l = lab[x];
-        if (l == 0 || keep_[2 * l] == 0 ||
-            static_cast<float>(keep_[2 * l]) <
-                share * static_cast<float>(keep_[2 * l] + keep_[2 * l + 1])) {
+        if (l == 0) continue;
+        const float athlete_border = static_cast<float>(keep_[2 * l]);
+        const float background_border = static_cast<float>(keep_[2 * l + 1]);
+        if (options_.appearance_model &&
+            athlete_border < 0.5f * share * (athlete_border + background_border)) {
+          // The shadows' colours: pieces that hardly border the athlete.
+          // (All shadow-test pixels outside the silhouette taught it the
+          // colours of dark clothing the border rule had left out, which
+          // it then rejected for good: 09 0.667 -> 0.652.)
+          const uint8_t* pixel = bgr.ptr<uint8_t>(y + roi.y) + 3 * (x + roi.x);
+          shadow_colours_[static_cast<size_t>(ColourBin(pixel))] += 1.0f;
+          shadow_samples_ += 1.0f;
+        }
+        if (athlete_border == 0.0f) continue;
+        if (by_colour) {
+          // log odds of the border against those of `share`, plus the colours'.
+          const float area = static_cast<float>(stats_.at<int>(l, cv::CC_STAT_AREA));
+          const float border_odds =
+              std::log((athlete_border + 0.5f) / (background_border + 0.5f)) -
+              std::log(share / (1.0f - share + 1e-6f));
+          if (border_odds + piece_evidence_[static_cast<size_t>(l)] / area <= 0.0f) continue;
+        } else if (athlete_border < share * (athlete_border + background_border)) {
           continue;
         }
         out[x] = 255;
@@ -980,6 +1061,7 @@ void EvidenceExtractor::Compute(const cv::Mat& bgr, Evidence* evidence) {
   SelectAthlete(bgr, evidence);
 
   Distances(evidence);
+  if (options_.appearance_model) LearnAppearance(bgr, *evidence);
 
   Gradients(evidence->intensity);
   cv::cartToPolar(grad_x_, grad_y_, evidence->gradient_magnitude, evidence->gradient_orientation);

@@ -21,7 +21,9 @@
 // weak ones extend it (hysteresis); small specks are dropped; regions are
 // grouped (a person in pieces), the athlete's group is chosen (the one
 // followed from the previous frames, else the largest), pieces of "shadow"
-// bordered mostly by the athlete are put back (dark clothing), the outline's mixed
+// bordered mostly by the athlete are put back (dark clothing; once colour
+// models of the athlete and of the cast shadows have been learned over the
+// clip, a piece's colours weigh in as a log-likelihood ratio), the outline's mixed
 // pixels are kept only when nearer in colour to the athlete nearby than to
 // the background (coverage >= 1/2), and holes are filled. Distances are exact
 // Euclidean. docs/vision.md has the details and the measured figures.
@@ -100,6 +102,9 @@ struct EvidenceOptions {
   bool reclaim_shadow_pieces = true;  // a shadow piece whose outline borders the athlete
   float shadow_piece_share = 0.5f;     // ... for at least this share is athlete (dark clothing
                                        // of the background's hue), (0, 1]
+  bool appearance_model = true;        // learn the athlete's colours and the cast shadows' over
+                                       // the clip and weigh a shadow piece by them too
+  float appearance_min_samples = 400.0f;  // pixels each colour model needs before it is used, >= 0
   bool refine_outline = true;        // reclassify the outline's mixed pixels by the nearer colour
                                      // (athlete nearby or background): coverage >= 1/2
   float update_rate = 0.0f;          // live cameras: blend rate of background pixels, [0, 1)
@@ -140,6 +145,11 @@ class EvidenceExtractor {
   // (rows as cv::connectedComponentsWithStats); returns the labels + 1.
   int Label(const cv::Mat& mask, int connectivity, cv::Mat* labels);
   void Colour(const cv::Mat& bgr, Evidence* evidence);
+  // Adds this frame's silhouette, less its outline ring, to the athlete's
+  // colour model.
+  void LearnAppearance(const cv::Mat& bgr, const Evidence& evidence);
+  // log P(colour | athlete) - log P(colour | cast shadow) of a BGR pixel.
+  float AppearanceLogRatio(const uint8_t* bgr) const;
 
   Options options_;
   BackgroundModel background_;
@@ -183,6 +193,11 @@ class EvidenceExtractor {
   std::vector<int> group_area_;       //     with the previous silhouette
   std::vector<int> group_overlap_;
   std::vector<int> group_keep_;       // ... 1 for the athlete's groups
+  std::vector<float> athlete_colours_;  // colour histograms (kColourBins^3, BGR) of the athlete
+  std::vector<float> shadow_colours_;   // ... and of the cast shadows, over the clip so far
+  float athlete_samples_ = 0;           // pixels in each
+  float shadow_samples_ = 0;
+  std::vector<float> piece_evidence_;   // SelectAthlete(): per shadow piece, summed log ratio
   bool has_previous_ = false;
   int previous_area_ = 0;  // pixels of the remembered silhouette
   cv::Rect previous_box_;  // ... and its box
