@@ -82,6 +82,18 @@ void SetLearnerOption(const std::string& text, takeoff::vision::BackgroundLearne
     options->max_samples = static_cast<int>(value);
     return;
   }
+  if (name == "second_pass") {
+    options->second_pass = value != 0.0f;
+    return;
+  }
+  if (name == "second_pass_margin") {
+    options->second_pass_margin = static_cast<int>(value);
+    return;
+  }
+  if (name == "second_pass_share") {
+    options->second_pass_share = value;
+    return;
+  }
   throw takeoff::UsageError("--learn: unknown option '" + name + "'");
 }
 
@@ -210,9 +222,10 @@ ClipResult RunClip(const fs::path& dir, const Flags& flags) {
   takeoff::vision::BackgroundSummary summary;
   BackgroundModel model = learner.Learn(&summary);
   if (flags.summary) {
-    std::fprintf(stderr, "%s: samples %d, trusted %.4f, never uncovered %.4f, noise %.2f\n",
+    std::fprintf(stderr,
+                 "%s: samples %d, trusted %.4f, never uncovered %.4f, noise %.2f, relearned %.4f\n",
                  result.name.c_str(), summary.samples, summary.stable_fraction,
-                 summary.unseen_fraction, summary.noise_sigma);
+                 summary.unseen_fraction, summary.noise_sigma, summary.relearned_fraction);
   }
   const double learn_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

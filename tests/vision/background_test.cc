@@ -125,6 +125,34 @@ TEST(BackgroundLearner, NothingToLearnFromIsAnError) {
   EXPECT_THROW(learner.Learn(), InputError);
 }
 
+TEST(BackgroundLearner, SecondPassLeavesACleanBackgroundAndSaysWhatItChanged) {
+  // A person walks across a static scene: the first pass gets the
+  // background right, and the second (each pixel's median over the samples
+  // the person found with it leaves free) must not spoil it; what it
+  // changed is reported, and nothing without it.
+  const cv::Mat scene = MakeBackground({160, 120});
+  auto learn = [&](bool second_pass, BackgroundSummary* summary) {
+    cv::RNG rng(7);
+    BackgroundLearner::Options options;
+    options.second_pass = second_pass;
+    BackgroundLearner learner(options);
+    for (int i = 0; i < 40; ++i) {
+      cv::Mat frame = scene.clone();
+      DrawPerson(&frame, cv::Rect(20 + 3 * i, 40, 14, 50));
+      learner.Add(AddNoise(frame, rng));
+    }
+    return learner.Learn(summary);
+  };
+  BackgroundSummary with, without;
+  const BackgroundModel relearned = learn(true, &with);
+  const BackgroundModel first = learn(false, &without);
+  const cv::Rect path(20, 40, 134, 50);
+  EXPECT_LT(MaxError(relearned, scene, path), 12.0);
+  EXPECT_LE(MaxError(relearned, scene, path), MaxError(first, scene, path) + 1.0);
+  EXPECT_EQ(without.relearned_fraction, 0.0);
+  EXPECT_LT(with.relearned_fraction, 0.01);
+}
+
 TEST(BackgroundLearnerOptions, CheckNamesTheField) {
   BackgroundLearner::Options options;
   options.max_samples = 1;
@@ -133,6 +161,14 @@ TEST(BackgroundLearnerOptions, CheckNamesTheField) {
     FAIL() << "no error";
   } catch (const InvalidOptions& e) {
     EXPECT_NE(std::string(e.what()).find("max_samples"), std::string::npos);
+  }
+  options = BackgroundLearner::Options();
+  options.second_pass_share = 0.0f;
+  try {
+    options.Check();
+    FAIL() << "no error";
+  } catch (const InvalidOptions& e) {
+    EXPECT_NE(std::string(e.what()).find("second_pass_share"), std::string::npos);
   }
 }
 

@@ -13,6 +13,7 @@
 
 #include "takeoff/core/error.h"
 #include "takeoff/core/parallel_for.h"
+#include "takeoff/vision/evidence.h"
 
 namespace takeoff::vision {
 namespace {
@@ -95,6 +96,10 @@ void BackgroundLearnerOptions::Check() const {
               enclosure_fraction, "0 < enclosure_fraction <= 1");
   CheckOption(min_change_fraction >= 0.0f && min_change_fraction < 1.0f, "min_change_fraction",
               min_change_fraction, "0 <= min_change_fraction < 1");
+  CheckOption(second_pass_margin >= 0, "second_pass_margin", second_pass_margin,
+              "second_pass_margin >= 0");
+  CheckOption(second_pass_share > 0.0f && second_pass_share <= 1.0f, "second_pass_share",
+              second_pass_share, "0 < second_pass_share <= 1");
 }
 
 BackgroundLearner::BackgroundLearner(const Options& options) : options_(options) {
@@ -122,6 +127,68 @@ void BackgroundLearner::Add(const cv::Mat& bgr) {
 
 BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
   if (samples_.empty()) throw InputError("background learner: no frames to learn from");
+  BackgroundModel first = LearnFirst(summary);
+  if (summary != nullptr) summary->relearned_fraction = 0;
+  if (!options_.second_pass || samples_.size() < 3) return first;
+  return LearnAgain(first, summary);
+}
+
+BackgroundModel BackgroundLearner::LearnAgain(const BackgroundModel& first,
+                                              BackgroundSummary* summary) const {
+  // The first pass resolves what no sample shows uncovered from the
+  // neighbours, and a still athlete's colour can creep in; but the athlete
+  // found with it in each sample marks where that sample is not background.
+  // Each pixel's median over the samples that leave it free (the athlete
+  // dilated by a margin: mixed and blurred pixels; and cast shadows), where
+  // enough do.
+  const int n = static_cast<int>(samples_.size());
+  const int rows = samples_.front().rows, cols = samples_.front().cols;
+  std::vector<cv::Mat> free(static_cast<size_t>(n));
+  {
+    EvidenceExtractor extractor(first);
+    Evidence evidence;
+    const cv::Mat kernel = cv::getStructuringElement(
+        cv::MORPH_ELLIPSE, cv::Size(2 * options_.second_pass_margin + 1, 2 * options_.second_pass_margin + 1));
+    for (int k = 0; k < n; ++k) {
+      extractor.Compute(samples_[static_cast<size_t>(k)], &evidence);
+      cv::Mat grown;
+      cv::dilate(evidence.silhouette, grown, kernel);
+      // Cast shadows are not background either (learned into the floor,
+      // the floor without them showed as foreground).
+      free[static_cast<size_t>(k)] = (grown == 0) & (extractor.shadow() == 0);
+    }
+  }
+  cv::Mat mean = first.mean().clone();
+  const cv::Mat& sigma = first.sigma();
+  const int needed = std::max(1, static_cast<int>(std::ceil(options_.second_pass_share * n)));
+  int changed = 0;
+  std::vector<float> values(static_cast<size_t>(n));
+  for (int y = 0; y < rows; ++y) {
+    float* out = mean.ptr<float>(y);
+    const float* sig = sigma.ptr<float>(y);
+    for (int x = 0; x < cols; ++x) {
+      int m = 0;
+      for (int k = 0; k < n; ++k) m += free[static_cast<size_t>(k)].ptr<uint8_t>(y)[x] != 0 ? 1 : 0;
+      if (m == n || m < needed) continue;  // never covered (the first pass is right) or too few
+      bool moved = false;
+      for (int c = 0; c < 3; ++c) {
+        int j = 0;
+        for (int k = 0; k < n; ++k) {
+          if (free[static_cast<size_t>(k)].ptr<uint8_t>(y)[x] == 0) continue;
+          values[static_cast<size_t>(j++)] = samples_[static_cast<size_t>(k)].ptr<uint8_t>(y)[3 * x + c];
+        }
+        const float median = MedianOf(values.data(), j);
+        moved = moved || std::abs(median - out[3 * x + c]) > options_.change_sigmas * sig[3 * x + c];
+        out[3 * x + c] = median;
+      }
+      changed += moved ? 1 : 0;
+    }
+  }
+  if (summary != nullptr) summary->relearned_fraction = static_cast<double>(changed) / (rows * cols);
+  return BackgroundModel(mean, sigma.clone());
+}
+
+BackgroundModel BackgroundLearner::LearnFirst(BackgroundSummary* summary) const {
   const int n = static_cast<int>(samples_.size());
   const int rows = samples_.front().rows;
   const int cols = samples_.front().cols;

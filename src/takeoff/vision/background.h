@@ -18,7 +18,10 @@
 // takes the sample closest to the background of its already resolved
 // neighbours (so a wall revealed in only a few frames wins over the athlete
 // who covered it in most), or, when no sample comes close, the neighbours'
-// colour (a spot the athlete never uncovered).
+// colour (a spot the athlete never uncovered). A second pass finds the
+// athlete in every kept sample with that model and takes each pixel's
+// median over the samples that leave it free (athlete dilated, cast
+// shadows excluded).
 
 #include <opencv2/core.hpp>
 #include <vector>
@@ -73,6 +76,11 @@ struct BackgroundLearnerOptions {
                                        // hips and feet), (0, 1]
   float min_change_fraction = 0.0005f;  // ... counting only changing pieces of at least this share
                                         // of the image (not compression speckle), [0, 1)
+  bool second_pass = true;           // learn again from each sample's pixels outside the athlete
+                                     // found in it with the first background (dilated)
+  int second_pass_margin = 2;        // ... by this many pixels, >= 0
+  float second_pass_share = 0.25f;   // a pixel needs at least this share of the samples free
+                                     // to be learned again, (0, 1]
   void Check() const;                // throws InvalidOptions naming the field
 };
 
@@ -84,6 +92,8 @@ struct BackgroundSummary {
                                // agree), not between moving parts, joined to the border
   double unseen_fraction = 0;  // share of pixels never uncovered (filled from neighbours)
   float noise_sigma = 0;       // median per-pixel noise std-dev, 8-bit units
+  double relearned_fraction = 0;  // share of pixels the second pass changed by over 4 noise
+                                  // std-devs
 };
 
 // Learns a BackgroundModel from frames of a clip. Not copyable.
@@ -109,6 +119,12 @@ class BackgroundLearner {
   BackgroundModel Learn(BackgroundSummary* summary = nullptr) const;
 
  private:
+  // The first pass: the model from the samples alone (steps 1-3 of Learn).
+  BackgroundModel LearnFirst(BackgroundSummary* summary) const;
+  // The second pass over `first`: each pixel's median over the samples in
+  // which the athlete found with `first` (dilated) leaves it free.
+  BackgroundModel LearnAgain(const BackgroundModel& first, BackgroundSummary* summary) const;
+
   Options options_;
   std::vector<cv::Mat> samples_;
   int stride_ = 1;

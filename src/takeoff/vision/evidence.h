@@ -131,6 +131,9 @@ class EvidenceExtractor {
   void Reset();
   // The background in use (updated when update_rate > 0).
   const BackgroundModel& background() const { return background_; }
+  // The last frame's pixels that differ from the background but passed the
+  // shadow test (CV_8UC1, 255; those reclaimed as dark clothing included).
+  const cv::Mat& shadow() const { return shadow_; }
 
  private:
   void ForegroundScores(float gain, Evidence* evidence);
