@@ -82,8 +82,8 @@ void SetLearnerOption(const std::string& text, takeoff::vision::BackgroundLearne
     options->max_samples = static_cast<int>(value);
     return;
   }
-  if (name == "second_pass") {
-    options->second_pass = value != 0.0f;
+  if (name == "second_passes") {
+    options->second_passes = static_cast<int>(value);
     return;
   }
   if (name == "second_pass_margin") {

@@ -131,10 +131,10 @@ TEST(BackgroundLearner, SecondPassLeavesACleanBackgroundAndSaysWhatItChanged) {
   // the person found with it leaves free) must not spoil it; what it
   // changed is reported, and nothing without it.
   const cv::Mat scene = MakeBackground({160, 120});
-  auto learn = [&](bool second_pass, BackgroundSummary* summary) {
+  auto learn = [&](int second_passes, BackgroundSummary* summary) {
     cv::RNG rng(7);
     BackgroundLearner::Options options;
-    options.second_pass = second_pass;
+    options.second_passes = second_passes;
     BackgroundLearner learner(options);
     for (int i = 0; i < 40; ++i) {
       cv::Mat frame = scene.clone();
@@ -144,8 +144,8 @@ TEST(BackgroundLearner, SecondPassLeavesACleanBackgroundAndSaysWhatItChanged) {
     return learner.Learn(summary);
   };
   BackgroundSummary with, without;
-  const BackgroundModel relearned = learn(true, &with);
-  const BackgroundModel first = learn(false, &without);
+  const BackgroundModel relearned = learn(2, &with);
+  const BackgroundModel first = learn(0, &without);
   const cv::Rect path(20, 40, 134, 50);
   EXPECT_LT(MaxError(relearned, scene, path), 12.0);
   EXPECT_LE(MaxError(relearned, scene, path), MaxError(first, scene, path) + 1.0);

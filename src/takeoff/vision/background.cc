@@ -96,6 +96,7 @@ void BackgroundLearnerOptions::Check() const {
               enclosure_fraction, "0 < enclosure_fraction <= 1");
   CheckOption(min_change_fraction >= 0.0f && min_change_fraction < 1.0f, "min_change_fraction",
               min_change_fraction, "0 <= min_change_fraction < 1");
+  CheckOption(second_passes >= 0, "second_passes", second_passes, "second_passes >= 0");
   CheckOption(second_pass_margin >= 0, "second_pass_margin", second_pass_margin,
               "second_pass_margin >= 0");
   CheckOption(second_pass_share > 0.0f && second_pass_share <= 1.0f, "second_pass_share",
@@ -127,10 +128,15 @@ void BackgroundLearner::Add(const cv::Mat& bgr) {
 
 BackgroundModel BackgroundLearner::Learn(BackgroundSummary* summary) const {
   if (samples_.empty()) throw InputError("background learner: no frames to learn from");
-  BackgroundModel first = LearnFirst(summary);
+  BackgroundModel model = LearnFirst(summary);
   if (summary != nullptr) summary->relearned_fraction = 0;
-  if (!options_.second_pass || samples_.size() < 3) return first;
-  return LearnAgain(first, summary);
+  if (samples_.size() < 3) return model;
+  // Each pass finds more of the athlete with a better background, and so
+  // frees the samples more exactly (19, legs never uncovered: 0.632 after
+  // one pass, 0.665 after two, 0.666 after three; 02 loses 0.004, 0.011,
+  // 0.016: a shadow at the feet).
+  for (int pass = 0; pass < options_.second_passes; ++pass) model = LearnAgain(model, summary);
+  return model;
 }
 
 BackgroundModel BackgroundLearner::LearnAgain(const BackgroundModel& first,
@@ -184,7 +190,7 @@ BackgroundModel BackgroundLearner::LearnAgain(const BackgroundModel& first,
       changed += moved ? 1 : 0;
     }
   }
-  if (summary != nullptr) summary->relearned_fraction = static_cast<double>(changed) / (rows * cols);
+  if (summary != nullptr) summary->relearned_fraction += static_cast<double>(changed) / (rows * cols);
   return BackgroundModel(mean, sigma.clone());
 }
 

@@ -76,8 +76,9 @@ struct BackgroundLearnerOptions {
                                        // hips and feet), (0, 1]
   float min_change_fraction = 0.0005f;  // ... counting only changing pieces of at least this share
                                         // of the image (not compression speckle), [0, 1)
-  bool second_pass = true;           // learn again from each sample's pixels outside the athlete
-                                     // found in it with the first background (dilated)
+  int second_passes = 2;             // learn again this many times from each sample's pixels
+                                     // outside the athlete found in it with the previous
+                                     // background (dilated), >= 0 (0: off)
   int second_pass_margin = 2;        // ... by this many pixels, >= 0
   float second_pass_share = 0.25f;   // a pixel needs at least this share of the samples free
                                      // to be learned again, (0, 1]
@@ -92,8 +93,8 @@ struct BackgroundSummary {
                                // agree), not between moving parts, joined to the border
   double unseen_fraction = 0;  // share of pixels never uncovered (filled from neighbours)
   float noise_sigma = 0;       // median per-pixel noise std-dev, 8-bit units
-  double relearned_fraction = 0;  // share of pixels the second pass changed by over 4 noise
-                                  // std-devs
+  double relearned_fraction = 0;  // share of pixels the second passes changed by over 4 noise
+                                  // std-devs (summed over the passes)
 };
 
 // Learns a BackgroundModel from frames of a clip. Not copyable.
