@@ -82,6 +82,18 @@ void SetLearnerOption(const std::string& text, takeoff::vision::BackgroundLearne
     options->max_samples = static_cast<int>(value);
     return;
   }
+  if (name == "second_passes") {
+    options->second_passes = static_cast<int>(value);
+    return;
+  }
+  if (name == "second_pass_margin") {
+    options->second_pass_margin = static_cast<int>(value);
+    return;
+  }
+  if (name == "second_pass_share") {
+    options->second_pass_share = value;
+    return;
+  }
   throw takeoff::UsageError("--learn: unknown option '" + name + "'");
 }
 
@@ -107,6 +119,7 @@ void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* option
       {"max_hole_fraction", &options->max_hole_fraction},
       {"fragment_margin", &options->fragment_margin},
       {"shadow_piece_share", &options->shadow_piece_share},
+      {"appearance_min_samples", &options->appearance_min_samples},
   };
   for (const Field& field : fields) {
     if (name == field.name) {
@@ -116,6 +129,10 @@ void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* option
   }
   if (name == "reclaim_shadow_pieces") {
     options->reclaim_shadow_pieces = value != 0.0f;
+    return;
+  }
+  if (name == "appearance_model") {
+    options->appearance_model = value != 0.0f;
     return;
   }
   if (name == "refine_outline") {
@@ -205,9 +222,10 @@ ClipResult RunClip(const fs::path& dir, const Flags& flags) {
   takeoff::vision::BackgroundSummary summary;
   BackgroundModel model = learner.Learn(&summary);
   if (flags.summary) {
-    std::fprintf(stderr, "%s: samples %d, trusted %.4f, never uncovered %.4f, noise %.2f\n",
+    std::fprintf(stderr,
+                 "%s: samples %d, trusted %.4f, never uncovered %.4f, noise %.2f, relearned %.4f\n",
                  result.name.c_str(), summary.samples, summary.stable_fraction,
-                 summary.unseen_fraction, summary.noise_sigma);
+                 summary.unseen_fraction, summary.noise_sigma, summary.relearned_fraction);
   }
   const double learn_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
