@@ -53,6 +53,19 @@ void DrawEvidence(const World& world, const Pose* pose, vision::Evidence* eviden
   vision::ReplaceSilhouette(mask, evidence);
 }
 
+// A frame drawn from `pose` and its scoring target (which refers to the
+// evidence's images, so the two live together and are not copied).
+struct DrawnFrame {
+  DrawnFrame(const World& world, const Pose& pose) {
+    DrawEvidence(world, &pose, &evidence);
+    target.Prepare(evidence, 160);
+  }
+  DrawnFrame(const DrawnFrame&) = delete;
+  DrawnFrame& operator=(const DrawnFrame&) = delete;
+  vision::Evidence evidence;
+  FrameTarget target;
+};
+
 Pose TruePose(const World& world, double t = 0) {
   Pose pose = StandingPose(world.skeleton, 0.1, 4.5);
   pose.root_rotation = Eigen::Vector3d(0, 0, M_PI / 2);  // side view
@@ -75,10 +88,8 @@ double KeypointError2d(const World& world, const Pose& a, const Pose& b) {
 TEST(PoseScorer, PrefersTheTruePoseToPerturbedOnes) {
   const World world;
   const Pose truth = TruePose(world);
-  vision::Evidence evidence;
-  DrawEvidence(world, &truth, &evidence);
-  FrameTarget target;
-  target.Prepare(evidence, 160);
+  DrawnFrame frame(world, truth);
+  FrameTarget& target = frame.target;
   ASSERT_GT(target.num_cover_samples(), 100);
   const double true_cost = world.scorer.Cost(truth, target, MotionPrior());
   for (int dof : {0, 1, 5, kJointIndex + static_cast<int>(Dof::kLeftKneeFlexion),
@@ -92,10 +103,8 @@ TEST(PoseScorer, PrefersTheTruePoseToPerturbedOnes) {
 TEST(LocalFit, MovesAPerturbedPoseTowardsTheTruth) {
   const World world;
   const Pose truth = TruePose(world);
-  vision::Evidence evidence;
-  DrawEvidence(world, &truth, &evidence);
-  FrameTarget target;
-  target.Prepare(evidence, 160);
+  DrawnFrame frame(world, truth);
+  FrameTarget& target = frame.target;
   PoseVector step = PoseVector::Zero();
   step[0] = 0.12;
   step[2] = -0.05;
@@ -232,10 +241,8 @@ TEST(PoseScorer, WithoutACueTheCostIsUnchanged) {
   PoseVector step = PoseVector::Zero();
   step[kJointIndex + static_cast<int>(Dof::kLeftKneeFlexion)] = 0.3;
   const Pose pose = ApplyStep(truth, step);
-  vision::Evidence evidence;
-  DrawEvidence(world, &truth, &evidence);
-  FrameTarget target;
-  target.Prepare(evidence, 160);
+  DrawnFrame frame(world, truth);
+  FrameTarget& target = frame.target;
   const double none = world.scorer.Cost(pose, target, MotionPrior());
   const KeypointEvidence empty;
   target.SetKeypoints(&empty);
@@ -247,7 +254,7 @@ TEST(PoseScorer, WithoutACueTheCostIsUnchanged) {
   target.SetKeypoints(&cue);
   EXPECT_EQ(without.Cost(pose, target, MotionPrior()), none);
   // And Prepare() forgets the last frame's detections.
-  target.Prepare(evidence, 160);
+  target.Prepare(frame.evidence, 160);
   EXPECT_EQ(target.keypoints(), nullptr);
 }
 
@@ -265,10 +272,8 @@ double SupportCost(const World& world, const FrameTarget& target, double lift) {
 TEST(PoseScorer, TheFloorHoldsAStandingBodyFirmlyButAFlightOnlyWeakly) {
   const World world;
   const Pose truth = TruePose(world);
-  vision::Evidence evidence;
-  DrawEvidence(world, &truth, &evidence);
-  FrameTarget target;
-  target.Prepare(evidence, 160);
+  DrawnFrame frame(world, truth);
+  FrameTarget& target = frame.target;
   EXPECT_NEAR(SupportCost(world, target, 0.0), 0.0, 1e-9);  // standing on the floor: free
   // A few centimetres off the floor cost as much as several pixels of misfit...
   const double near = SupportCost(world, target, 0.05);
@@ -283,10 +288,8 @@ TEST(PoseScorer, TheFloorHoldsAStandingBodyFirmlyButAFlightOnlyWeakly) {
 TEST(PoseScorer, TheCueDrawsJointsToTheDetectionsAndASwapCostsOnlyThePenalty) {
   const World world;
   const Pose truth = TruePose(world);
-  vision::Evidence evidence;
-  DrawEvidence(world, &truth, &evidence);
-  FrameTarget target;
-  target.Prepare(evidence, 160);
+  DrawnFrame frame(world, truth);
+  FrameTarget& target = frame.target;
   const KeypointEvidence cue = CueOf(world, truth);
   target.SetKeypoints(&cue);
   std::array<double, kMaxResiduals> residuals;
