@@ -31,6 +31,7 @@
 
 #include "takeoff/core/error.h"
 #include "takeoff/io/analysis_file.h"
+#include "takeoff/io/atomic_file.h"
 #include "takeoff/io/names.h"
 #include "takeoff/pipeline/pose_analysis.h"
 #include "takeoff/recognize/model.h"
@@ -149,14 +150,7 @@ int main(int argc, char** argv) {
     pipeline::PoseAnalysisOptions options;
     options.recognizer.unknown_test = unknown_test;
     if (!model_path.empty()) {
-      std::FILE* f = std::fopen(model_path.c_str(), "rb");
-      if (!f) throw InputError("cannot open model '" + model_path + "'");
-      std::string text;
-      char buf[65536];
-      size_t n;
-      while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-      std::fclose(f);
-      loaded = recognize::ModelFromJson(text, model_path);
+      loaded = recognize::ModelFromJson(io::ReadWholeFile(model_path, "model"), model_path);
       options.skill_model = &loaded;
     } else if (!recognize::ShippedModel()) {
       throw InputError("no shipped model; give --model");

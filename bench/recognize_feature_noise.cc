@@ -20,27 +20,13 @@
 
 #include "takeoff/core/error.h"
 #include "takeoff/io/analysis_file.h"
+#include "takeoff/io/atomic_file.h"
 #include "takeoff/io/names.h"
 #include "takeoff/pipeline/pose_analysis.h"
 #include "takeoff/recognize/features.h"
 #include "takeoff/recognize/model.h"
 
-namespace {
-
 using namespace takeoff;
-
-std::string ReadAll(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError("cannot open '" + path + "'");
-  std::string text;
-  char buf[65536];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-  std::fclose(f);
-  return text;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   std::string model_path, analysis_dir, clips;
@@ -65,7 +51,7 @@ int main(int argc, char** argv) {
     recognize::RecognizerModel loaded;
     const recognize::RecognizerModel* model = recognize::ShippedModel();
     if (!model_path.empty()) {
-      loaded = recognize::ModelFromJson(ReadAll(model_path), model_path);
+      loaded = recognize::ModelFromJson(io::ReadWholeFile(model_path, "model"), model_path);
       model = &loaded;
     }
     if (!model) throw InputError("no shipped model; give --model");
