@@ -11,6 +11,7 @@
 #include "takeoff/body/anthropometry.h"
 #include "takeoff/track/pose_scorer.h"
 #include "takeoff/track/pose_space.h"
+#include "tests/track/test_camera.h"
 
 namespace takeoff::pipeline {
 namespace {
@@ -45,20 +46,14 @@ TEST(DetectorCue, AFrameWithNobodyGivesTheParticlesNoPull) {
   track::KeypointEvidence evidence;
   cue.Detect(0, grey, cv::Rect(100, 40, 120, 160), &evidence);
   for (int j = 0; j < track::kNumCueJoints; ++j) {
-    if (evidence.count[j] > 0) EXPECT_LT(evidence.candidates[j][0].score, 0.3f) << j;
+    if (evidence.count[j] > 0) {
+      EXPECT_LT(evidence.candidates[j][0].score, 0.3f) << j;
+    }
   }
   // Whatever it found costs every pose (nearly) the same.
   const Skeleton skeleton(DefaultDimensions(Athlete::Default(Sex::kFemale)));
   const track::BodySolids solids = track::MakeBodySolids(skeleton, DefaultSegmentShapes(skeleton));
-  CameraIntrinsics intrinsics;
-  intrinsics.image_width = 320;
-  intrinsics.image_height = 240;
-  intrinsics.fx = intrinsics.fy = 280;
-  intrinsics.cx = 160;
-  intrinsics.cy = 120;
-  CameraPose camera_pose;
-  camera_pose.height = 1.0;
-  const track::PoseScorer scorer(skeleton, solids, Camera(intrinsics, camera_pose), track::ScoringOptions());
+  const track::PoseScorer scorer(skeleton, solids, track::test_support::TestCamera(0.0), track::ScoringOptions());
   vision::Evidence frame;
   vision::ReplaceSilhouette(cv::Mat::zeros(240, 320, CV_8UC1), &frame);
   track::FrameTarget target;

@@ -8,22 +8,12 @@
 
 #include "takeoff/body/anthropometry.h"
 #include "takeoff/track/cue_proposal.h"
+#include "tests/track/test_camera.h"
 
 namespace takeoff::track {
 namespace {
 
-Camera TestCamera() {
-  CameraIntrinsics intrinsics;
-  intrinsics.image_width = 320;
-  intrinsics.image_height = 240;
-  intrinsics.fx = intrinsics.fy = 280;
-  intrinsics.cx = 160;
-  intrinsics.cy = 120;
-  CameraPose pose;
-  pose.height = 1.0;
-  pose.pitch = -0.05;
-  return Camera(intrinsics, pose);
-}
+using test_support::TestCamera;
 
 struct Scene {
   Skeleton skeleton{DefaultDimensions(Athlete::Default(Sex::kMale))};

@@ -13,6 +13,7 @@
 #include "takeoff/track/initialise.h"
 #include "takeoff/track/pose_space.h"
 #include "takeoff/track/tracker.h"
+#include "tests/track/test_camera.h"
 
 namespace takeoff::track {
 namespace {
@@ -20,18 +21,7 @@ namespace {
 constexpr int kWidth = 320;
 constexpr int kHeight = 240;
 
-Camera TestCamera(double pitch = -0.05) {
-  CameraIntrinsics intrinsics;
-  intrinsics.image_width = kWidth;
-  intrinsics.image_height = kHeight;
-  intrinsics.fx = intrinsics.fy = 280;
-  intrinsics.cx = 160;
-  intrinsics.cy = 120;
-  CameraPose pose;
-  pose.height = 1.0;
-  pose.pitch = pitch;
-  return Camera(intrinsics, pose);
-}
+using test_support::TestCamera;
 
 struct World {
   Skeleton skeleton{DefaultDimensions(Athlete::Default(Sex::kFemale))};
