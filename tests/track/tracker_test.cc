@@ -10,7 +10,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "takeoff/body/anthropometry.h"
+#include "takeoff/geom/rotation.h"
 #include "takeoff/track/initialise.h"
+#include "takeoff/track/particle_filter.h"
 #include "takeoff/track/pose_space.h"
 #include "takeoff/track/tracker.h"
 #include "tests/track/test_camera.h"
@@ -338,6 +340,54 @@ TEST(Tracker, KeepsTheLimbsSidesThroughADetectorThatSwapsThem) {
     EXPECT_LT((pixel(r, Keypoint::kLeftWrist) - pixel(t, Keypoint::kLeftWrist)).norm(), 0.5 * apart) << k;
     EXPECT_LT(KeypointError2d(world, *out[k].pose, truth), 4.0) << k;
   }
+}
+
+// A side-view crouch, feet on the floor: the knees show which way it faces.
+Pose CrouchPose(const World& world) {
+  const Pose standing = StandingPose(world.skeleton, 0.1, 4.5);
+  Pose pose = standing;
+  pose.root_rotation = Eigen::Vector3d(0, 0, M_PI / 2);
+  for (Dof hip : {Dof::kLeftHipFlexion, Dof::kRightHipFlexion}) pose.angle(hip) = 0.9;
+  for (Dof knee : {Dof::kLeftKneeFlexion, Dof::kRightKneeFlexion}) pose.angle(knee) = 1.5;
+  for (Dof ankle : {Dof::kLeftAnkleDorsiflexion, Dof::kRightAnkleDorsiflexion}) pose.angle(ankle) = 0.5;
+  pose.angle(Dof::kLumbarFlexion) = 0.3;
+  const auto ankle_height = [&](const Pose& p) {
+    const Keypoints k = KeypointsFromPose(world.skeleton, p);
+    return std::min(k[static_cast<int>(Keypoint::kLeftAnkle)].z(), k[static_cast<int>(Keypoint::kRightAnkle)].z());
+  };
+  pose.root_position.z() += ankle_height(standing) - ankle_height(pose);
+  return pose;
+}
+
+Eigen::Vector3d Forward(const Pose& pose) {
+  return QuaternionFromRotationVector(pose.root_rotation) * Eigen::Vector3d::UnitY();
+}
+
+TEST(ParticleFilter, TurnsRoundWhenItsMirrorImageExplainsTheFrameBetter) {
+  // Started facing the wrong way (the crouch's mirror image, whose knees
+  // cannot bend backwards), the filter finds the true facing from its
+  // mirror-image proposals; without them it stays turned round.
+  const World world;
+  const Pose truth = CrouchPose(world);
+  DrawnFrame frame(world, truth);
+  Eigen::Vector3d normal = truth.root_position - world.camera.world_from_camera().translation;
+  normal.z() = 0;
+  const Pose wrong = MirroredPose(truth, normal.normalized(), MirrorReading::kReverseFront);
+  ASSERT_LT(Forward(wrong).dot(Forward(truth)), -0.9);
+  double facing[2], error[2];
+  for (int run = 0; run < 2; ++run) {
+    ParticleFilterOptions options;
+    options.num_particles = 40;
+    options.mirror_every = run == 0 ? 3 : 0;
+    ParticleFilter filter(world.scorer, options, 30.0);
+    filter.Reset(wrong);
+    for (int t = 0; t < 7; ++t) filter.Step(t, frame.target);
+    facing[run] = Forward(filter.best_pose()).dot(Forward(truth));
+    error[run] = KeypointError2d(world, filter.best_pose(), truth);
+  }
+  EXPECT_GT(facing[0], 0.8);
+  EXPECT_LT(error[0], 0.7 * error[1]);
+  EXPECT_LT(facing[1], 0.0);
 }
 
 }  // namespace

@@ -29,6 +29,8 @@ void ParticleFilterOptions::Check() const {
   CheckOption(airborne_rotation_factor >= 1, "filter.airborne_rotation_factor",
               airborne_rotation_factor, "must be >= 1");
   CheckOption(prior_sigmas > 0, "filter.prior_sigmas", prior_sigmas, "must be > 0");
+  CheckOption(mirror_every >= 0, "filter.mirror_every", mirror_every, "must be >= 0");
+  CheckOption(mirror_margin >= 0, "filter.mirror_margin", mirror_margin, "must be >= 0");
   CheckOption(cue_proposal_every >= 0, "filter.cue_proposal_every", cue_proposal_every, "must be >= 0");
   cue_proposal.Check();
   fit.Check();
@@ -170,6 +172,7 @@ void ParticleFilter::Predict(int64_t frame) {
       parents_[i] = p.pose;
       p.pose = ApplyStep(p.pose, step);
       p.parent = i;
+      p.parent_mirrored = false;
     }
   });
 }
@@ -279,7 +282,7 @@ void ParticleFilter::Step(int64_t frame, const FrameTarget& target) {
   Particle refined = particles_[best];
   MotionPrior prior = PriorFor(refined);
   prior.active = steps_ > 0;
-  prior.predicted = ApplyStep(parents_[refined.parent], options_.velocity_damping * refined.velocity);
+  prior.predicted = ApplyStep(ParentOf(refined), options_.velocity_damping * refined.velocity);
   prior.sigma = options_.prior_sigmas * noise_;
   LocalFit(scorer_, target, prior, options_.fit, &fit_workspaces_[0], &refined.pose);
   refined.cost = scorer_.Cost(refined.pose, target, PriorFor(refined));
@@ -287,6 +290,7 @@ void ParticleFilter::Step(int64_t frame, const FrameTarget& target) {
     particles_[worst] = particles_[0];
     particles_[0] = refined;
   }
+  if (options_.mirror_every > 0 && steps_ > 0 && steps_ % options_.mirror_every == 0) TryMirrors(target);
   best = 0;
   // Final weights for the smoothing: the likelihood at this frame.
   Weigh(target);
@@ -298,7 +302,7 @@ void ParticleFilter::Step(int64_t frame, const FrameTarget& target) {
   for (int i = 0; i < n; ++i) {
     Particle& p = particles_[i];
     // Velocity: the last step, smoothed (the raw step carries the process noise).
-    p.velocity += options_.velocity_gain * (Difference(p.pose, parents_[p.parent]) - p.velocity);
+    p.velocity += options_.velocity_gain * (Difference(p.pose, ParentOf(p)) - p.velocity);
     g.poses[i] = p.pose;
     g.parents[i] = p.parent;
   }
@@ -310,6 +314,56 @@ void ParticleFilter::Step(int64_t frame, const FrameTarget& target) {
   total_cost_ += best_quality_.cost;
   frame_ = frame;
   ++steps_;
+}
+
+void ParticleFilter::TryMirrors(const FrameTarget& target) {
+  const int n = options_.num_particles;
+  int best = 0;
+  for (int i = 1; i < n; ++i) {
+    if (particles_[i].cost < particles_[best].cost) best = i;
+  }
+  const Particle& source = particles_[best];
+  // Off the floor the body spins: its mirror image is left to the filter.
+  if (FeetClearance(scorer_.skeleton(), source.pose) > 0.05) return;
+  Eigen::Vector3d normal = source.pose.root_position - scorer_.camera().world_from_camera().translation;
+  normal.z() = 0;
+  if (normal.norm() < 1e-6) return;
+  normal.normalize();
+  // The baseline is the source fitted the same way, free of the motion
+  // prior, so neither side gains from a fit the other did not get.
+  Pose refitted = source.pose;
+  LocalFit(scorer_, target, MotionPrior(), options_.fit, &fit_workspaces_[0], &refitted);
+  const double baseline = std::min(source.cost, scorer_.Cost(refitted, target, PriorFor(source)));
+  Particle winner;
+  winner.cost = baseline * (1 - options_.mirror_margin);
+  MirrorReading winning = MirrorReading::kSwapSides;
+  bool found = false;
+  for (MirrorReading reading : {MirrorReading::kSwapSides, MirrorReading::kReverseFront}) {
+    Particle mirrored;
+    mirrored.pose = MirroredPose(source.pose, normal, reading);
+    mirrored.parent = source.parent;  // its ancestry, for the smoothing
+    mirrored.parent_mirrored = true;
+    LocalFit(scorer_, target, MotionPrior(), options_.fit, &fit_workspaces_[0], &mirrored.pose);
+    mirrored.cost = scorer_.Cost(mirrored.pose, target, PriorFor(mirrored));
+    if (mirrored.cost < winner.cost) {
+      winner = mirrored;
+      winning = reading;
+      found = true;
+    }
+  }
+  if (!found) return;
+  // Its motion so far is the mirror image of its source's.
+  const Pose& parent = ParentOf(source);
+  const Pose mirrored_parent = MirroredPose(parent, normal, winning);
+  winner.velocity = Difference(MirroredPose(ApplyStep(parent, source.velocity), normal, winning), mirrored_parent);
+  mirror_parent_ = mirrored_parent;
+  // The mirror image becomes the elite and fills the worse half.
+  std::vector<int>& order = mirror_order_;
+  order.resize(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return particles_[a].cost < particles_[b].cost; });
+  for (int k = n / 2; k < n; ++k) particles_[order[k]] = winner;
+  particles_[0] = winner;
 }
 
 FilterEstimate ParticleFilter::Smoothed(int frames_back) const {

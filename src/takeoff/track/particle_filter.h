@@ -51,6 +51,13 @@ struct ParticleFilterOptions {
   // when the frame has detections; 0: none.
   int cue_proposal_every = 4;
   CueProposalOptions cue_proposal;
+  // Every this many frames the best particle's two mirror images (the poses
+  // one camera confuses with it, pose_space.h's MirroredPose) are fitted
+  // locally; one that explains the frame better by more than
+  // `mirror_margin` of the cost takes the place of the worse half of the
+  // particles. 0: never.
+  int mirror_every = 3;
+  double mirror_margin = 0.15;
   void Check() const;  // throws InvalidOptions naming the field
 };
 
@@ -89,6 +96,7 @@ class ParticleFilter {
     PoseVector velocity = PoseVector::Zero();  // step per frame
     double cost = 0;
     int parent = 0;  // index in the previous frame's set
+    bool parent_mirrored = false;  // a mirror image (TryMirrors): its previous pose is mirror_parent_
   };
   struct Generation {
     std::vector<Pose> poses;
@@ -98,10 +106,14 @@ class ParticleFilter {
 
   void Predict(int64_t frame);
   void ProposeFromCue(const FrameTarget& target);
+  void TryMirrors(const FrameTarget& target);
   void Perturb(int64_t frame, int round, int first, int count, double scale);
   void Weigh(const FrameTarget& target);
   void Resample(int64_t frame, int round);
   MotionPrior PriorFor(const Particle& particle) const;
+  const Pose& ParentOf(const Particle& particle) const {
+    return particle.parent_mirrored ? mirror_parent_ : parents_[particle.parent];
+  }
 
   const PoseScorer& scorer_;
   ParticleFilterOptions options_;
@@ -114,6 +126,8 @@ class ParticleFilter {
   std::vector<double> cumulative_;
   std::vector<Generation> history_;  // ring of lag + 1 generations
   std::vector<LocalFitWorkspace> fit_workspaces_;
+  std::vector<int> mirror_order_;  // scratch of TryMirrors
+  Pose mirror_parent_;             // the mirror image of its source's previous pose
   int64_t steps_ = 0;
   int64_t frame_ = 0;
   const FrameTarget* target_ = nullptr;

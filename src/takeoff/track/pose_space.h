@@ -18,6 +18,25 @@ Pose ApplyStep(const Pose& pose, const PoseVector& step);
 // == to (up to clamping). The rotation part is the shortest one.
 PoseVector Difference(const Pose& to, const Pose& from);
 
+// The two ways to read a body reflected through a vertical plane through its
+// pelvis: a camera looking along the plane's normal sees the same joint
+// centres (exactly under orthography), so these are the poses a single view
+// confuses with the true one.
+enum class MirrorReading {
+  kSwapSides,     // its left and right exchanged (a front view: facing away
+                  // instead of towards the camera; a side view: the other
+                  // side nearer)
+  kReverseFront,  // the same sides, facing the other way (a side view:
+                  // facing left instead of right); flexions change sign, so
+                  // knees and elbows, which bend one way only, and the
+                  // feet tell the two apart
+};
+
+// `pose` reflected through the vertical plane through its pelvis with
+// horizontal unit normal `normal`, read as `reading`; joint angles clamped
+// to their limits.
+Pose MirroredPose(const Pose& pose, const Eigen::Vector3d& normal, MirrorReading reading);
+
 // Index of the first root-rotation entry of a PoseVector.
 inline constexpr int kRootRotationIndex = 3;
 // Index of the first joint-angle entry of a PoseVector.
