@@ -1,12 +1,14 @@
 #include "takeoff/track/particle_filter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
 #include "takeoff/core/check.h"
 #include "takeoff/core/error.h"
 #include "takeoff/core/parallel_for.h"
+#include "takeoff/geom/rotation.h"
 #include "takeoff/track/pose_space.h"
 
 namespace takeoff::track {
@@ -323,19 +325,31 @@ void ParticleFilter::TryMirrors(const FrameTarget& target) {
     if (particles_[i].cost < particles_[best].cost) best = i;
   }
   const Particle& source = particles_[best];
-  // Off the floor the body spins: its mirror image is left to the filter.
+  // Off the floor, or upside down, the body spins: its mirror image is left
+  // to the filter. Standing and crouching is where a wrong facing shows.
   if (FeetClearance(scorer_.skeleton(), source.pose) > 0.05) return;
+  const Eigen::Vector3d up = QuaternionFromRotationVector(source.pose.root_rotation) * Eigen::Vector3d::UnitZ();
+  if (up.z() < std::cos(M_PI / 4)) return;
   Eigen::Vector3d normal = source.pose.root_position - scorer_.camera().world_from_camera().translation;
   normal.z() = 0;
   if (normal.norm() < 1e-6) return;
   normal.normalize();
-  // The baseline is the source fitted the same way, free of the motion
-  // prior, so neither side gains from a fit the other did not get.
+  // Which reading is right is for the image to say: the detector's left and
+  // right are what a mirror image exchanges, so its term is left out of the
+  // comparison (it still shapes each local fit). The baseline is the source
+  // fitted the same way, free of the motion prior, so neither side gains
+  // from a fit the other did not get.
+  std::array<double, kMaxResiduals> residuals;
+  const auto image_cost = [&](const Pose& pose, const Particle& like) {
+    FitQuality quality;
+    scorer_.Residuals(pose, target, PriorFor(like), residuals.data(), &quality);
+    return quality.cost - quality.cue_cost;
+  };
   Pose refitted = source.pose;
   LocalFit(scorer_, target, MotionPrior(), options_.fit, &fit_workspaces_[0], &refitted);
-  const double baseline = std::min(source.cost, scorer_.Cost(refitted, target, PriorFor(source)));
+  const double baseline = std::min(image_cost(source.pose, source), image_cost(refitted, source));
   Particle winner;
-  winner.cost = baseline * (1 - options_.mirror_margin);
+  double winner_cost = baseline * (1 - options_.mirror_margin);
   MirrorReading winning = MirrorReading::kSwapSides;
   bool found = false;
   for (MirrorReading reading : {MirrorReading::kSwapSides, MirrorReading::kReverseFront}) {
@@ -344,9 +358,11 @@ void ParticleFilter::TryMirrors(const FrameTarget& target) {
     mirrored.parent = source.parent;  // its ancestry, for the smoothing
     mirrored.parent_mirrored = true;
     LocalFit(scorer_, target, MotionPrior(), options_.fit, &fit_workspaces_[0], &mirrored.pose);
-    mirrored.cost = scorer_.Cost(mirrored.pose, target, PriorFor(mirrored));
-    if (mirrored.cost < winner.cost) {
+    const double cost = image_cost(mirrored.pose, mirrored);
+    if (cost < winner_cost) {
+      mirrored.cost = scorer_.Cost(mirrored.pose, target, PriorFor(mirrored));
       winner = mirrored;
+      winner_cost = cost;
       winning = reading;
       found = true;
     }
