@@ -77,6 +77,13 @@ void PrintGroup(const std::string& title, const Group& g) {
   std::printf("jump error rate (WER)   %.1f %% (S %d + D %d + I %d) / N %d\n",
               100.0 * (g.substitutions + g.deletions + g.insertions) / g.truth_jumps,
               g.substitutions, g.deletions, g.insertions, g.truth_jumps);
+  int unknown = 0;
+  for (const auto& [truth, row] : g.confusion) {
+    const auto it = row.find("unknown");
+    if (truth != "unknown" && it != row.end()) unknown += it->second;
+  }
+  std::printf("wrong jumps             %d: %d flights biomech missed, %d unknown, %d another skill\n",
+              g.truth_jumps - g.correct, g.deletions, unknown, g.substitutions - unknown);
   if (g.angles > 0) {
     std::printf(
         "paper's skill error rate %.1f %% (%ld of %ld joint angles of the jump frames lost or "
@@ -86,15 +93,35 @@ void PrintGroup(const std::string& title, const Group& g) {
   }
   std::printf("phase agreement         %.1f %% of frames\n",
               g.phase_frames ? 100.0 * g.phase_agree / g.phase_frames : 0.0);
+  {
+    double sum = 0;
+    size_t count = 0;
+    for (const Boundary& b : g.boundaries) {
+      for (double e : b.errors) sum += std::abs(e);
+      count += b.errors.size();
+    }
+    if (count > 0) {
+      std::printf("phase boundary error    mean |error| %.2f frames over %zu boundaries (the five "
+                  "below)\n",
+                  sum / count, count);
+    }
+  }
   for (const Boundary& b : g.boundaries) {
     if (b.errors.empty()) continue;
-    double sum = 0, max = 0;
+    double sum = 0, signed_sum = 0, max = 0;
+    std::vector<double> abs_errors;
     for (double e : b.errors) {
       sum += std::abs(e);
+      signed_sum += e;
       max = std::max(max, std::abs(e));
+      abs_errors.push_back(std::abs(e));
     }
-    std::printf("boundary %-12s   mean |error| %.2f frames, max %.0f (%zu jumps)\n", b.name.c_str(),
-                sum / b.errors.size(), max, b.errors.size());
+    std::sort(abs_errors.begin(), abs_errors.end());
+    std::printf(
+        "boundary %-12s   mean |error| %.2f frames, median %.0f, max %.0f, mean %+.2f (%zu "
+        "jumps)\n",
+        b.name.c_str(), sum / b.errors.size(), abs_errors[abs_errors.size() / 2], max,
+        signed_sum / b.errors.size(), b.errors.size());
   }
   std::printf("confusion (rows truth, columns recognised):\n%-20s", "");
   std::vector<std::string> cols;

@@ -49,10 +49,12 @@ int main(int argc, char** argv) {
   }
   try {
     recognize::RecognizerModel loaded;
-    const recognize::RecognizerModel* model = recognize::ShippedModel();
+    const recognize::RecognizerModel* model = nullptr;
     if (!model_path.empty()) {
       loaded = recognize::ModelFromJson(io::ReadWholeFile(model_path, "model"), model_path);
       model = &loaded;
+    } else {
+      model = recognize::ShippedModel();
     }
     if (!model) throw InputError("no shipped model; give --model");
     const int nf = recognize::kNumFeatures;

@@ -54,6 +54,23 @@ TEST(FitGmm, SingleSampleGetsTheVarianceFloor) {
   EXPECT_EQ(gmm.variances, Eigen::MatrixXd::Constant(3, 1, 0.3));
 }
 
+// The robust score: a dimension counts at most max_sq_distance (in its
+// component's variances) however far off it is; within that, the density.
+TEST(DiagonalGmm, RobustScoreCapsEachDimensionsCost) {
+  DiagonalGmm gmm;
+  gmm.weights = Eigen::VectorXd::Ones(1);
+  gmm.means = Eigen::MatrixXd::Zero(3, 1);
+  gmm.variances = Eigen::MatrixXd::Constant(3, 1, 4.0);  // sigma 2
+  gmm.Finalize();
+  const double at_mean = gmm.LogLikelihood(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d near(1.0, -2.0, 0.0);             // 0.25 + 1 sigma²
+  EXPECT_DOUBLE_EQ(gmm.LogLikelihood(near, 9.0), gmm.LogLikelihood(near));
+  EXPECT_NEAR(gmm.LogLikelihood(near), at_mean - 0.5 * 1.25, 1e-12);
+  const Eigen::Vector3d outlier(1.0, -2.0, 200.0);       // 100 sigma off in z
+  EXPECT_NEAR(gmm.LogLikelihood(outlier, 9.0), at_mean - 0.5 * (1.25 + 9.0), 1e-12);
+  EXPECT_NEAR(gmm.LogLikelihood(outlier), at_mean - 0.5 * (1.25 + 10000.0), 1e-9);
+}
+
 TEST(FitGmm, BadOptionsNameTheField) {
   GmmFitOptions options;
   options.components = 0;

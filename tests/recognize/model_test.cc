@@ -58,6 +58,19 @@ TEST(ModelFromJson, ChainStateOutOfRangeIsRefused) {
   EXPECT_NE(ReadError(j.dump()).find(".chains[0].states"), std::string::npos);
 }
 
+TEST(ModelFromJson, RobustEmissionCapRoundTripsAndMustNotBeNegative) {
+  Json j = Shipped();
+  j["emission_max_z"] = 2.5;
+  const RecognizerModel m = ModelFromJson(j.dump(), "model.json");
+  EXPECT_EQ(m.emission_max_z, 2.5);
+  EXPECT_EQ(m.EmissionCap(), 6.25);
+  EXPECT_EQ(Json::parse(ModelToJson(m))["emission_max_z"], 2.5);
+  j["emission_max_z"] = -1.0;
+  EXPECT_NE(ReadError(j.dump()).find(".emission_max_z"), std::string::npos);
+  j.erase("emission_max_z");  // files from before the field: plain densities
+  EXPECT_EQ(ModelFromJson(j.dump(), "model.json").emission_max_z, 0.0);
+}
+
 TEST(ModelFromJson, LastChainMustBeTheGenericOne) {
   Json j = Shipped();
   j["chains"].erase(j["chains"].size() - 1);

@@ -283,6 +283,41 @@ TEST(RecognizeWithFlights, FlightsTooCloseForThePhaseChainsStillGetTheirSkills) 
   EXPECT_NE(r.phases[landing], Phase::kFlight);
 }
 
+// A tracker gets one feature badly wrong for a whole flight (hip abduction
+// read in depth): with the model's robust emissions that feature costs every
+// class the same bounded amount, and the other features still give the
+// skill; with plain densities that one feature decides. (The unknown test,
+// which reads the plain densities, is off here: it may well call such a
+// flight unlike every training jump.)
+TEST(RecognizeWithFlights, OneFeatureFarOffForTheWholeFlightKeepsTheSkill) {
+  const RecognizerModel& model = *recognize::ShippedModel();
+  ASSERT_GT(model.emission_max_z, 0.0);
+  const io::AnalysisFile truth = Truth(io::Skill::kPikeJump, 784);
+  recognize::FeatureSeries features =
+      recognize::ComputeFeatures(pipeline::BodySeriesFromAnalysisFile(truth, truth.video.fps));
+  ASSERT_EQ(truth.jumps.size(), 1u);
+  const int takeoff = static_cast<int>(truth.jumps[0].takeoff_frame);
+  const int landing = static_cast<int>(truth.jumps[0].landing_frame);
+  const int abduction = static_cast<int>(recognize::Feature::kHipAbduction);
+  for (int t = takeoff + 1; t < landing; ++t) {
+    features.values(abduction, t) =
+        model.feature_mean(abduction) + 30.0 * model.feature_scale(abduction);
+  }
+  recognize::RecognizerOptions options;
+  options.unknown_test = false;
+  const recognize::Recognition r =
+      recognize::RecognizeWithFlights(model, features, {{takeoff, landing}}, options);
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_EQ(r.jumps.size(), 1u);
+  EXPECT_EQ(r.jumps[0].skill, "pike_jump");
+  RecognizerModel plain = model;
+  plain.emission_max_z = 0.0;
+  const recognize::Recognition p =
+      recognize::RecognizeWithFlights(plain, features, {{takeoff, landing}}, options);
+  ASSERT_EQ(p.jumps.size(), 1u);
+  EXPECT_NE(p.jumps[0].skill, "pike_jump");  // read as a straddle when this was written
+}
+
 // Training pairs: a tracker's poses with the truth's labels, each truth jump
 // on the flight biomech finds in those poses, a flight matching no truth jump
 // left out or labelled unknown.

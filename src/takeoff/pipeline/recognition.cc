@@ -52,6 +52,7 @@ recognize::LabelledSequence LabelledSequenceFromTrackedFile(const io::AnalysisFi
   const recognize::LabelledSequence labels = LabelledSequenceFromFile(truth, name);
   recognize::LabelledSequence s;
   s.name = name + " (tracked)";
+  s.tracked = true;
   s.series = BodySeriesFromAnalysisFile(tracked, fps);
   const int n = s.series.size();
   s.phases.assign(n, Phase::kOther);

@@ -34,6 +34,9 @@ enum Raw : int {
   kRawTrunkUp,
   kRawFoot,
   kRawHand,
+  kRawKneeZ,
+  kRawAnkleZ,
+  kRawAnkleZSpread,
   kNumRaw
 };
 
@@ -149,7 +152,10 @@ const std::array<std::string_view, kNumFeatures> kFeatureNames = {"com_height",
                                                                   "foot_clearance",
                                                                   "hand_height",
                                                                   "knee_flexion_rate",
-                                                                  "hip_flexion_rate"};
+                                                                  "hip_flexion_rate",
+                                                                  "knee_height",
+                                                                  "ankle_height",
+                                                                  "ankle_height_spread"};
 
 void FeatureOptions::Check() const {
   CheckOption(smoothing_window_s > 0.0 && std::isfinite(smoothing_window_s), "smoothing_window_s",
@@ -227,6 +233,15 @@ FeatureSeries ComputeFeatures(const BodySeries& series, const FeatureOptions& op
     raw(kRawFoot, f) = foot / length;
     raw(kRawHand, f) =
         std::min(s.at(Keypoint::kLeftWrist).z(), s.at(Keypoint::kRightWrist).z()) / length;
+    const double pelvis_z = s.at(Keypoint::kPelvis).z();
+    raw(kRawKneeZ, f) =
+        (0.5 * (s.at(Keypoint::kLeftKnee).z() + s.at(Keypoint::kRightKnee).z()) - pelvis_z) /
+        length;
+    raw(kRawAnkleZ, f) =
+        (0.5 * (s.at(Keypoint::kLeftAnkle).z() + s.at(Keypoint::kRightAnkle).z()) - pelvis_z) /
+        length;
+    raw(kRawAnkleZSpread, f) = (s.at(Keypoint::kLeftAnkle).z() - s.at(Keypoint::kRightAnkle).z()) /
+                               length;  // signed here, magnitude after smoothing
 
     // Angular velocity of the trunk in its own frame from the neighbouring
     // frames (central where both exist).
@@ -277,6 +292,9 @@ FeatureSeries ComputeFeatures(const BodySeries& series, const FeatureOptions& op
     col(static_cast<int>(Feature::kHandHeight)) = value(kRawHand);
     col(static_cast<int>(Feature::kKneeFlexionRate)) = first(kRawKnee);
     col(static_cast<int>(Feature::kHipFlexionRate)) = first(kRawHip);
+    col(static_cast<int>(Feature::kKneeHeight)) = value(kRawKneeZ);
+    col(static_cast<int>(Feature::kAnkleHeight)) = value(kRawAnkleZ);
+    col(static_cast<int>(Feature::kAnkleHeightSpread)) = std::abs(value(kRawAnkleZSpread));
   }
   return out;
 }

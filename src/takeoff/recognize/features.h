@@ -45,8 +45,15 @@ enum class Feature : int {
   kHandHeight,           // lowest wrist height / L
   kKneeFlexionRate,      // d(knee flexion)/dt, rad/s
   kHipFlexionRate,       // d(hip flexion)/dt, rad/s
+  // Heights of the legs' joints above the pelvis (world z, / L): vertical
+  // differences lie in the image of any level camera, so a tracker that errs
+  // mostly in depth measures them well; they tell a tucked or piked body
+  // (knees or feet up near the hips) from a straight one.
+  kKneeHeight,         // mean knee z - pelvis z, / L
+  kAnkleHeight,        // mean ankle z - pelvis z, / L
+  kAnkleHeightSpread,  // |left ankle z - right ankle z| / L
 };
-inline constexpr int kNumFeatures = 19;
+inline constexpr int kNumFeatures = 22;
 
 // Names of the features, in Feature order (for model files and reports).
 extern const std::array<std::string_view, kNumFeatures> kFeatureNames;

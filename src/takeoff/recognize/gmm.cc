@@ -32,7 +32,8 @@ void DiagonalGmm::Finalize() {
   }
 }
 
-double DiagonalGmm::LogLikelihood(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+double DiagonalGmm::LogLikelihood(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                  double max_sq_distance) const {
   TAKEOFF_DCHECK(log_constant_.size() == components());
   const int k = components();
   double best = -std::numeric_limits<double>::infinity();
@@ -44,7 +45,14 @@ double DiagonalGmm::LogLikelihood(const Eigen::Ref<const Eigen::VectorXd>& x) co
     t = heap.data();
   }
   for (int c = 0; c < k; ++c) {
-    const double m = (x - means.col(c)).cwiseAbs2().dot(inverse_variances_.col(c));
+    const double m =
+        std::isfinite(max_sq_distance)
+            ? (x - means.col(c))
+                  .cwiseAbs2()
+                  .cwiseProduct(inverse_variances_.col(c))
+                  .cwiseMin(max_sq_distance)
+                  .sum()
+            : (x - means.col(c)).cwiseAbs2().dot(inverse_variances_.col(c));
     t[c] = log_constant_(c) - 0.5 * m;
     best = std::max(best, t[c]);
   }

@@ -6,6 +6,7 @@
 // bit for bit.
 
 #include <Eigen/Core>
+#include <limits>
 
 namespace takeoff::recognize {
 
@@ -18,8 +19,14 @@ struct DiagonalGmm {
   // Precomputes the per-component log normalisers; call after changing the
   // fields above (the readers and FitGmm() do).
   void Finalize();
-  // log p(x); x has D entries.
-  double LogLikelihood(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+  // log p(x); x has D entries. With `max_sq_distance` finite, a robust
+  // score instead of the density: each dimension's squared distance from a
+  // component's mean, in that component's standard deviations, counts at
+  // most `max_sq_distance`, so one feature far off (a tracking error) costs
+  // at most max_sq_distance / 2 nats instead of outweighing all the others.
+  double LogLikelihood(
+      const Eigen::Ref<const Eigen::VectorXd>& x,
+      double max_sq_distance = std::numeric_limits<double>::infinity()) const;
   int dimension() const { return static_cast<int>(means.rows()); }
   int components() const { return static_cast<int>(means.cols()); }
 

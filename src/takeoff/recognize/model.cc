@@ -184,6 +184,7 @@ std::string ModelToJson(const RecognizerModel& model) {
   j["chains"] = chains;
   j["unknown_test"] = {{"ratio_threshold", model.ratio_threshold},
                        {"novelty_threshold", model.novelty_threshold}};
+  if (model.emission_max_z > 0.0) j["emission_max_z"] = model.emission_max_z;
   Json states = Json::array();
   for (const ModelState& s : model.states) {
     states.push_back({{"phase", std::string(PhaseName(s.phase))},
@@ -300,6 +301,10 @@ RecognizerModel ModelFromJson(std::string_view text, const std::string& label) {
       r.Number(r.Field(test, "ratio_threshold", ".unknown_test"), ".unknown_test.ratio_threshold");
   m.novelty_threshold = r.Number(r.Field(test, "novelty_threshold", ".unknown_test"),
                                  ".unknown_test.novelty_threshold");
+  if (j.contains("emission_max_z")) {
+    m.emission_max_z = r.Number(j["emission_max_z"], ".emission_max_z");
+    if (!(m.emission_max_z >= 0.0)) r.Fail(".emission_max_z", "must be >= 0");
+  }
   if (j.contains("motion_prior")) {
     const Json& prior = j["motion_prior"];
     for (size_t i = 0; i < prior.size(); ++i) {

@@ -22,6 +22,7 @@
 // File: JSON, "format": "takeoff-recognizer", version 1 (docs/recognition.md).
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -75,6 +76,16 @@ struct RecognizerModel {
   // worse than `novelty_threshold` per frame, is unknown.
   double ratio_threshold = -1.0;
   double novelty_threshold = -50.0;
+  // Robust emissions: each standardised feature counts at most this many
+  // of its state's standard deviations away from a component's mean
+  // (DiagonalGmm::LogLikelihood's max_sq_distance is its square); 0: plain
+  // densities (files without the field).
+  double emission_max_z = 0.0;
+  // DiagonalGmm::LogLikelihood's cap for this model.
+  double EmissionCap() const {
+    return emission_max_z > 0.0 ? emission_max_z * emission_max_z
+                                : std::numeric_limits<double>::infinity();
+  }
   std::vector<PhaseMotionStats> motion_stats;
   std::string training_note;  // what it was trained on (free text)
 

@@ -59,10 +59,15 @@ void Classify(const RecognizerModel& model, const RecognizerOptions& options, in
     }
   }
   const double posterior = 1.0 / total;
-  jump->ratio_per_frame = std::isfinite(ll_generic)
-                              ? (jump->log_likelihood[best] - ll_generic) / frames
+  // The unknown test on the plain densities (the robust scores when there are none).
+  const std::vector<double>& plain = jump->plain_log_likelihood.size() == jump->log_likelihood.size()
+                                         ? jump->plain_log_likelihood
+                                         : jump->log_likelihood;
+  const double plain_generic = plain[generic];
+  jump->ratio_per_frame = std::isfinite(plain_generic)
+                              ? (plain[best] - plain_generic) / frames
                               : std::numeric_limits<double>::infinity();
-  jump->novelty_per_frame = std::isfinite(ll_generic) ? ll_generic / frames : kNegInf;
+  jump->novelty_per_frame = std::isfinite(plain_generic) ? plain_generic / frames : kNegInf;
   const double margin = std::min(jump->ratio_per_frame - model.ratio_threshold,
                                  jump->novelty_per_frame - model.novelty_threshold);
   const bool failed_test = options.unknown_test && margin < 0.0;
@@ -93,12 +98,17 @@ void RecognizerOptions::Check() const {
 
 Eigen::MatrixXd EmissionLogLikelihoods(const RecognizerModel& model,
                                        const FeatureSeries& features) {
+  return EmissionLogLikelihoods(model, features, model.EmissionCap());
+}
+
+Eigen::MatrixXd EmissionLogLikelihoods(const RecognizerModel& model, const FeatureSeries& features,
+                                       double cap) {
   const int n = static_cast<int>(model.states.size());
   Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n, features.size());
   for (int t = 0; t < features.size(); ++t) {
     if (!features.valid[t]) continue;
     const Eigen::VectorXd x = model.Standardise(features.values.col(t));
-    for (int i = 0; i < n; ++i) e(i, t) = model.states[i].emission.LogLikelihood(x);
+    for (int i = 0; i < n; ++i) e(i, t) = model.states[i].emission.LogLikelihood(x, cap);
   }
   return e;
 }
@@ -131,6 +141,10 @@ Recognition RecognizeWithFlights(const RecognizerModel& model, const FeatureSeri
   r.phases.assign(frames, Phase::kOther);
   r.states.assign(frames, -1);
   Eigen::MatrixXd e = EmissionLogLikelihoods(model, features);
+  const bool robust = std::isfinite(model.EmissionCap());
+  const Eigen::MatrixXd plain =
+      robust ? EmissionLogLikelihoods(model, features, std::numeric_limits<double>::infinity())
+             : Eigen::MatrixXd();
   const std::vector<bool> is_flight = FlightStates(model);
   const int n = static_cast<int>(model.states.size());
 
@@ -143,6 +157,7 @@ Recognition RecognizeWithFlights(const RecognizerModel& model, const FeatureSeri
     const int first = std::max(0, flight.takeoff_frame + 1);
     const int last = std::min(frames - 1, flight.landing_frame - 1);
     jump.log_likelihood = ScoreFlight(model, e, first, last, features.fps);
+    if (robust) jump.plain_log_likelihood = ScoreFlight(model, plain, first, last, features.fps);
     Classify(model, options, last - first + 1, features.fps, &jump);
     if (jump.chain >= 0) {
       for (int t = first; t <= last; ++t) chain_at[t] = jump.chain;
@@ -242,7 +257,7 @@ std::optional<OnlineRecognizer::Decision> OnlineRecognizer::Update(
   if (valid) {
     const Eigen::VectorXd x = model_.Standardise(features);
     for (size_t i = 0; i < model_.states.size(); ++i) {
-      emission_(i) = model_.states[i].emission.LogLikelihood(x);
+      emission_(i) = model_.states[i].emission.LogLikelihood(x, model_.EmissionCap());
     }
   } else {
     emission_.setZero();

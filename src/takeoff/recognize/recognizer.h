@@ -13,7 +13,11 @@
 // its best class fits worse than the generic chain (likelihood ratio per
 // frame below the model's ratio_threshold) or when even the generic chain
 // finds its flight unlike any training jump (novelty_threshold), or when the
-// class that fits best is the trained `unknown` class itself.
+// class that fits best is the trained `unknown` class itself. The classes
+// are compared with the model's robust emissions (a feature far off costs
+// a bounded amount, so one feature a tracker gets wrong does not decide the
+// skill); the unknown test reads the plain densities, where a flight unlike
+// every skill stays unlike them however many of its features are far off.
 //
 // RecognizeOffline() finds the flights itself (unconstrained Viterbi over
 // the network) and then proceeds as above: any number of jumps in a long
@@ -56,6 +60,9 @@ struct RecognizedJump {
   double ratio_per_frame = 0.0;        // (best class - generic) log-likelihood per flight frame
   double novelty_per_frame = 0.0;      // generic log-likelihood per flight frame
   std::vector<double> log_likelihood;  // per chain (model.chains order), flight frames only
+  // The same with plain densities (no robust cap: model.emission_max_z), which
+  // the unknown test reads: how far off a feature is matters there.
+  std::vector<double> plain_log_likelihood;
 };
 
 // Result of the recognizers.
@@ -68,8 +75,12 @@ struct Recognition {
 };
 
 // log p(features of frame t | state i): N × T; a frame without features has
-// a column of zeros (uninformative).
+// a column of zeros (uninformative). Robust scores with the model's cap
+// (RecognizerModel::EmissionCap()), or with `max_sq_distance` (infinity:
+// plain densities).
 Eigen::MatrixXd EmissionLogLikelihoods(const RecognizerModel& model, const FeatureSeries& features);
+Eigen::MatrixXd EmissionLogLikelihoods(const RecognizerModel& model, const FeatureSeries& features,
+                                       double max_sq_distance);
 
 // Log-likelihood of the frames [first, last] under each chain (model.chains
 // order): entered at its first state, left from its last state after `last`.

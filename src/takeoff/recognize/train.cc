@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -81,6 +82,8 @@ void TrainingOptions::Check() const {
               "0 <= ratio_quantile < 1");
   CheckOption(novelty_quantile >= 0.0 && novelty_quantile < 1.0, "novelty_quantile",
               novelty_quantile, "0 <= novelty_quantile < 1");
+  CheckOption(emission_max_z >= 0.0 && std::isfinite(emission_max_z), "emission_max_z",
+              emission_max_z, "emission_max_z >= 0");
   CheckOption(threshold_margin >= 0.0, "threshold_margin", threshold_margin,
               "threshold_margin >= 0");
   for (double sigma : augment_noise_m) {
@@ -117,6 +120,7 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
 
   RecognizerModel model;
   model.features = options.features;
+  model.emission_max_z = options.emission_max_z;
 
   // Standardisation over every valid frame.
   {
@@ -304,11 +308,14 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
   }
 
   // Unknown-test thresholds from the training jumps' own scores.
-  std::vector<double> ratios, novelties;
+  std::vector<double> ratios[2], novelties[2];  // [0] truth poses, [1] tracked poses
   for (int si = 0; si < num_sequences; ++si) {
     const LabelledSequence& s = sequences[si];
     if (s.jumps.empty()) continue;
+    // The classes compared as at run time (robust), the test on plain densities.
     const Eigen::MatrixXd e = EmissionLogLikelihoods(model, features[si]);
+    const Eigen::MatrixXd plain =
+        EmissionLogLikelihoods(model, features[si], std::numeric_limits<double>::infinity());
     for (const LabelledJump& j : s.jumps) {
       if (j.skill == "unknown" ||
           std::find(classes.begin(), classes.end(), j.skill) == classes.end()) {
@@ -318,19 +325,31 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
       const int last = std::min(s.series.size() - 1, j.landing_frame - 1);
       if (last < first) continue;
       const std::vector<double> ll = ScoreFlight(model, e, first, last, s.series.fps);
-      double best = -std::numeric_limits<double>::infinity();
+      const std::vector<double> pl = ScoreFlight(model, plain, first, last, s.series.fps);
+      int best_class = -1;
       for (int c = 0; c < model.generic(); ++c) {
-        if (model.chains[c].name != "unknown") best = std::max(best, ll[c]);
+        if (model.chains[c].name != "unknown" && std::isfinite(ll[c]) &&
+            (best_class < 0 || ll[c] > ll[best_class])) {
+          best_class = c;
+        }
       }
-      const double generic = ll[model.generic()];
+      if (best_class < 0) continue;
+      const double best = pl[best_class];
+      const double generic = pl[model.generic()];
       if (!std::isfinite(best) || !std::isfinite(generic)) continue;
-      ratios.push_back((best - generic) / (last - first + 1));
-      novelties.push_back(generic / (last - first + 1));
+      ratios[s.tracked].push_back((best - generic) / (last - first + 1));
+      novelties[s.tracked].push_back(generic / (last - first + 1));
     }
   }
-  model.ratio_threshold = Quantile(ratios, options.ratio_quantile) - options.threshold_margin;
-  model.novelty_threshold =
-      Quantile(novelties, options.novelty_quantile) - options.threshold_margin;
+  auto threshold = [&](const std::vector<double>* scores, double q) {
+    double t = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 2; ++k) {
+      if (!scores[k].empty()) t = std::min(t, Quantile(scores[k], q));
+    }
+    return (std::isfinite(t) ? t : 0.0) - options.threshold_margin;
+  };
+  model.ratio_threshold = threshold(ratios, options.ratio_quantile);
+  model.novelty_threshold = threshold(novelties, options.novelty_quantile);
 
   // Motion prior: joint-angle velocity statistics per (phase, class) and per phase.
   {

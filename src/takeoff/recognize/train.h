@@ -30,6 +30,9 @@ struct LabelledSequence {
   BodySeries series;          // the poses
   std::vector<Phase> phases;  // one per frame
   std::vector<LabelledJump> jumps;
+  // The poses are a tracker's (labels from the truth): the unknown test's
+  // thresholds are learned for each kind of pose separately (TrainingOptions).
+  bool tracked = false;
 };
 
 // Options of TrainRecognizer().
@@ -45,10 +48,17 @@ struct TrainingOptions {
   double variance_floor = 0.05;  // standardised units²; > 0
   int min_class_jumps = 3;       // a class with fewer training jumps gets no chain; >= 1
   // The unknown test's thresholds are these quantiles of the training jumps'
-  // own per-frame scores (so about this fraction of training jumps would fail).
+  // own per-frame scores (so about this fraction of training jumps would fail),
+  // taken over the truth's jumps and over the tracked ones separately, the
+  // lower of the two (the far more numerous truth jumps would otherwise set
+  // a threshold that the tracker's noisier flights fall below).
   double ratio_quantile = 0.005;    // in [0, 1)
   double novelty_quantile = 0.005;  // in [0, 1)
   double threshold_margin = 1.0;    // subtracted from both thresholds, per frame; >= 0
+  // The model's robust emissions (RecognizerModel::emission_max_z): a
+  // feature counts at most this many standard deviations off; 0: plain
+  // densities. >= 0.
+  double emission_max_z = 3.0;
   // Augmentation for poses that are not exact (a tracker's): each sequence
   // is also used with Gaussian noise of each of these standard deviations,
   // metres, added to every keypoint and the COM (seeded: deterministic).
