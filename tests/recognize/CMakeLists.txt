@@ -8,3 +8,7 @@ if(TARGET takeoff_synth AND TARGET takeoff_pipeline)
     SOURCES recognize_end_to_end_test.cc
     LINK takeoff::recognize takeoff::pipeline takeoff::synth)
 endif()
+# Replaces the global operator new (counts allocations): a program of its own.
+takeoff_add_test(recognize_online_allocation_test
+  SOURCES online_allocation_test.cc
+  LINK takeoff::recognize)

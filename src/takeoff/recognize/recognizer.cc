@@ -241,7 +241,8 @@ Recognition RecognizeOffline(const RecognizerModel& model, const FeatureSeries& 
 OnlineRecognizer::OnlineRecognizer(const RecognizerModel& model, double fps, int lag_frames)
     : model_(model),
       decoder_(BuildNetwork(model, fps), lag_frames),
-      emission_(model.states.size()) {}
+      emission_(model.states.size()),
+      standardised_(kNumFeatures) {}
 
 OnlineRecognizer::Decision OnlineRecognizer::Make(int frame, int state) const {
   Decision d;
@@ -255,9 +256,10 @@ OnlineRecognizer::Decision OnlineRecognizer::Make(int frame, int state) const {
 std::optional<OnlineRecognizer::Decision> OnlineRecognizer::Update(
     const Eigen::Ref<const Eigen::VectorXd>& features, bool valid) {
   if (valid) {
-    const Eigen::VectorXd x = model_.Standardise(features);
+    standardised_ = (features - model_.feature_mean).cwiseQuotient(model_.feature_scale);
+    const double cap = model_.EmissionCap();
     for (size_t i = 0; i < model_.states.size(); ++i) {
-      emission_(i) = model_.states[i].emission.LogLikelihood(x, model_.EmissionCap());
+      emission_(i) = model_.states[i].emission.LogLikelihood(standardised_, cap);
     }
   } else {
     emission_.setZero();

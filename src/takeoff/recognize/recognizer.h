@@ -119,6 +119,7 @@ class OnlineRecognizer {
   const RecognizerModel& model_;
   FixedLagViterbi decoder_;
   Eigen::VectorXd emission_;
+  Eigen::VectorXd standardised_;  // this frame's features, standardised (no allocation per frame)
   int frames_ = 0;
 };
 
