@@ -57,7 +57,8 @@ cv::Rect WholeBodyBox(const cv::Rect& box, const track::KeypointEvidence* keypoi
 std::optional<AthleteSetup> AthleteSetupFrom(const vision::Evidence& evidence, const AthleteSetupInput& input,
                                              const track::KeypointEvidence* keypoints) {
   const vision::FrameStatus& status = evidence.status;
-  if (status.no_person || status.cut_by_border || status.athlete_box.height < input.min_height_px) {
+  if (status.no_person || status.cut_by_border || status.athlete_box.height < input.min_height_px ||
+      !track::DetectorAllowsUprightStart(keypoints)) {
     return std::nullopt;
   }
   AthleteSetup setup;

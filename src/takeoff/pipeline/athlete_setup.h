@@ -40,8 +40,9 @@ struct AthleteSetup {
 };
 
 // The setup from `evidence`, or nullopt when its silhouette is not a whole
-// upright athlete (none, cut by the border, too small, or a box no camera
-// fits). `keypoints`, when given, is a detector's view of the same frame.
+// upright athlete (none, cut by the border, too small, a body the detector
+// does not see upright: track::DetectorAllowsUprightStart, or a box no
+// camera fits). `keypoints`, when given, is a detector's view of the same frame.
 std::optional<AthleteSetup> AthleteSetupFrom(const vision::Evidence& evidence, const AthleteSetupInput& input,
                                              const track::KeypointEvidence* keypoints = nullptr);
 

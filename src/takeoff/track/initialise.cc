@@ -39,18 +39,74 @@ std::optional<CameraPose> CameraPoseFromBox(const CameraIntrinsics& intrinsics, 
   const double v_feet = box.y + box.height;
   const double v_head = box.y;
   const double depth = intrinsics.fy * stature / (v_feet - v_head);
+  if (!(depth > 0) || !std::isfinite(depth)) return std::nullopt;
   const double height = (v_feet - intrinsics.cy) * depth / intrinsics.fy;
-  if (!(height > 0.05)) return std::nullopt;
   CameraPose pose;
-  pose.height = height;
+  // Feet at the horizon or above it: not on this camera's floor.
+  pose.height = height > 0.05 ? height : kDefaultCameraHeightM;
   return pose;
+}
+
+std::optional<Eigen::Vector3d> SupportPoint(const Camera& camera, const cv::Rect& box, double stature) {
+  if (box.width <= 0 || box.height <= 1 || !(stature > 0)) return std::nullopt;
+  const double u = box.x + 0.5 * box.width;
+  const Eigen::Vector2d feet_pixel(u, box.y + box.height);
+  if (auto floor = FloorPoint(camera, feet_pixel)) {
+    const auto measured = StatureFromBox(camera, box);
+    floor->z() = 0;  // on the floor exactly, not to rounding
+    if (measured && *measured <= kMaxReachOfStature * stature) return floor;
+  }
+  // The top of a vertical of `stature` above a point on the feet's ray lies
+  // on the plane through the camera centre and the box's top row.
+  const Eigen::Vector3d centre = camera.world_from_camera().translation;
+  const Eigen::Vector3d feet_ray = camera.BackProjectToWorld(feet_pixel, 1.0) - centre;
+  const Eigen::Vector3d top_left = camera.BackProjectToWorld(Eigen::Vector2d(u - 0.5 * box.width, box.y), 1.0) - centre;
+  const Eigen::Vector3d top_right = camera.BackProjectToWorld(Eigen::Vector2d(u + 0.5 * box.width, box.y), 1.0) - centre;
+  const Eigen::Vector3d normal = top_left.cross(top_right);
+  const double along = feet_ray.dot(normal);
+  if (std::abs(along) < 1e-12) return std::nullopt;
+  // (t feet_ray + stature z) . normal = 0
+  const double t = -stature * normal.z() / along;
+  if (!(t > 0)) return std::nullopt;
+  return centre + t * feet_ray;
+}
+
+namespace {
+
+// The mean image row of the sure ones of a left/right pair of joints.
+std::optional<float> SurePairRow(const KeypointEvidence& keypoints, CueJoint left, CueJoint right) {
+  constexpr float kMinScore = 0.3f;
+  float sum = 0;
+  int n = 0;
+  for (CueJoint joint : {left, right}) {
+    const int j = static_cast<int>(joint);
+    if (keypoints.count[j] > 0 && keypoints.candidates[j][0].score >= kMinScore) {
+      sum += keypoints.candidates[j][0].pixel.y();
+      ++n;
+    }
+  }
+  if (n == 0) return std::nullopt;
+  return sum / n;
+}
+
+}  // namespace
+
+bool DetectorAllowsUprightStart(const KeypointEvidence* keypoints) {
+  if (keypoints == nullptr || keypoints->empty()) return true;
+  const auto shoulders = SurePairRow(*keypoints, CueJoint::kLeftShoulder, CueJoint::kRightShoulder);
+  const auto hips = SurePairRow(*keypoints, CueJoint::kLeftHip, CueJoint::kRightHip);
+  const auto ankles = SurePairRow(*keypoints, CueJoint::kLeftAnkle, CueJoint::kRightAnkle);
+  if (!shoulders || !hips || !ankles) return false;
+  const float trunk_drop = *hips - *shoulders;
+  return trunk_drop > 0 && *ankles - *hips >= 0.5f * trunk_drop;
 }
 
 std::vector<StartingPose> StartingPoses(const PoseScorer& scorer, const FrameTarget& target,
                                         const cv::Rect& box, int num_headings,
                                         const LocalFitOptions& fit) {
   std::vector<StartingPose> starts;
-  const auto feet = FloorPoint(scorer.camera(), Eigen::Vector2d(box.x + 0.5 * box.width, box.y + box.height));
+  if (!DetectorAllowsUprightStart(target.keypoints())) return starts;
+  const auto feet = SupportPoint(scorer.camera(), box, scorer.skeleton().Stature());
   if (!feet) return starts;
   LocalFitWorkspace workspace;
   const MotionPrior no_prior;
@@ -58,6 +114,7 @@ std::vector<StartingPose> StartingPoses(const PoseScorer& scorer, const FrameTar
     StartingPose start;
     start.heading = 2 * M_PI * h / num_headings;
     start.pose = StandingPose(scorer.skeleton(), feet->x(), feet->y());
+    start.pose.root_position.z() += feet->z();
     start.pose.root_rotation = start.heading * Eigen::Vector3d::UnitZ();
     start.cost = LocalFit(scorer, target, no_prior, fit, &workspace, &start.pose);
     starts.push_back(start);
