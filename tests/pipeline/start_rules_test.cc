@@ -194,9 +194,22 @@ TEST(DetectorAllowsUprightStart, OnlyWhenAbsentSilentOrSureOfAnUprightBody) {
   no_ankles.count[static_cast<int>(CueJoint::kLeftAnkle)] = 0;
   no_ankles.count[static_cast<int>(CueJoint::kRightAnkle)] = 0;
   EXPECT_FALSE(track::DetectorAllowsUprightStart(&no_ankles));
+  // Ankles placed but scored low (small, dark feet) under a sure trunk: allowed.
+  KeypointEvidence faint_feet = Detected(60, 110, 190);
+  for (CueJoint j : {CueJoint::kLeftAnkle, CueJoint::kRightAnkle}) {
+    faint_feet.candidates[static_cast<int>(j)][0].score = 0.15f;
+  }
+  EXPECT_TRUE(track::DetectorAllowsUprightStart(&faint_feet));
+  // A sure trunk above faint ankles that are not below it: a tuck.
+  KeypointEvidence faint_tuck = Detected(60, 110, 115);
+  for (CueJoint j : {CueJoint::kLeftAnkle, CueJoint::kRightAnkle}) {
+    faint_tuck.candidates[static_cast<int>(j)][0].score = 0.15f;
+  }
+  EXPECT_FALSE(track::DetectorAllowsUprightStart(&faint_tuck));
   // One sure side of a pair is enough.
   KeypointEvidence one_side = Detected(60, 110, 190);
-  one_side.candidates[static_cast<int>(CueJoint::kRightAnkle)][0].score = 0.1f;
+  one_side.candidates[static_cast<int>(CueJoint::kRightShoulder)][0].score = 0.05f;
+  one_side.candidates[static_cast<int>(CueJoint::kRightHip)][0].score = 0.05f;
   EXPECT_TRUE(track::DetectorAllowsUprightStart(&one_side));
 }
 

@@ -73,14 +73,13 @@ std::optional<Eigen::Vector3d> SupportPoint(const Camera& camera, const cv::Rect
 
 namespace {
 
-// The mean image row of the sure ones of a left/right pair of joints.
-std::optional<float> SurePairRow(const KeypointEvidence& keypoints, CueJoint left, CueJoint right) {
-  constexpr float kMinScore = 0.3f;
+// The mean image row of the joints of a left/right pair whose score reaches `min_score`.
+std::optional<float> PairRow(const KeypointEvidence& keypoints, CueJoint left, CueJoint right, float min_score) {
   float sum = 0;
   int n = 0;
   for (CueJoint joint : {left, right}) {
     const int j = static_cast<int>(joint);
-    if (keypoints.count[j] > 0 && keypoints.candidates[j][0].score >= kMinScore) {
+    if (keypoints.count[j] > 0 && keypoints.candidates[j][0].score >= min_score) {
       sum += keypoints.candidates[j][0].pixel.y();
       ++n;
     }
@@ -93,10 +92,17 @@ std::optional<float> SurePairRow(const KeypointEvidence& keypoints, CueJoint lef
 
 bool DetectorAllowsUprightStart(const KeypointEvidence* keypoints) {
   if (keypoints == nullptr || keypoints->empty()) return true;
-  const auto shoulders = SurePairRow(*keypoints, CueJoint::kLeftShoulder, CueJoint::kRightShoulder);
-  const auto hips = SurePairRow(*keypoints, CueJoint::kLeftHip, CueJoint::kRightHip);
-  const auto ankles = SurePairRow(*keypoints, CueJoint::kLeftAnkle, CueJoint::kRightAnkle);
-  if (!shoulders || !hips || !ankles) return false;
+  constexpr float kSure = 0.3f;    // the trunk: a person is there
+  constexpr float kPlaced = 0.1f;  // the ankles and the rows compared: placed, if not sure
+  const KeypointEvidence& k = *keypoints;
+  if (!PairRow(k, CueJoint::kLeftShoulder, CueJoint::kRightShoulder, kSure) ||
+      !PairRow(k, CueJoint::kLeftHip, CueJoint::kRightHip, kSure)) {
+    return false;
+  }
+  const auto shoulders = PairRow(k, CueJoint::kLeftShoulder, CueJoint::kRightShoulder, kPlaced);
+  const auto hips = PairRow(k, CueJoint::kLeftHip, CueJoint::kRightHip, kPlaced);
+  const auto ankles = PairRow(k, CueJoint::kLeftAnkle, CueJoint::kRightAnkle, kPlaced);
+  if (!ankles) return false;
   const float trunk_drop = *hips - *shoulders;
   return trunk_drop > 0 && *ankles - *hips >= 0.5f * trunk_drop;
 }

@@ -53,12 +53,14 @@ std::optional<Eigen::Vector3d> SupportPoint(const Camera& camera, const cv::Rect
 
 // Whether a detector's keypoints (may be null) allow an upright start: true
 // when there is no detector or it saw nothing at all (the silhouette alone
-// decides then), or when it is sure (score >= 0.3) of a shoulder, a hip and
-// an ankle with the shoulders above the hips and the ankles below the hips
-// by at least half the shoulder-to-hip drop (a standing or jumping-jacks body
-// has them about 1.6 drops below, a deep squat about one). False when it sees
-// a body it is unsure of (a blurred tumble, a tuck) or a body clearly not
-// upright (a pike, upside down, lying): an upright start there is a wrong one.
+// decides then), or when it is sure (score >= 0.3) of a shoulder and a hip
+// (a person is there) and the shoulders, hips and ankles it places (score
+// >= 0.1: MoveNet scores small or dark feet low even where it puts them
+// right) are in standing order: shoulders above hips, ankles below the hips
+// by at least half the shoulder-to-hip drop (a standing or jumping-jacks
+// body has them about 1.6 drops below, a deep squat about one). False on a
+// body it is unsure of (a blurred tumble) or sees clearly not upright (a
+// tuck, a pike, upside down, lying): an upright start there is a wrong one.
 bool DetectorAllowsUprightStart(const KeypointEvidence* keypoints);
 
 // Candidate starting poses of an athlete standing in `box`: upright at the
