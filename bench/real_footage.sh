@@ -25,10 +25,11 @@ for cue in auto none; do
   "$bin" --quiet analyze "$video" --out "$out/cue-$cue" --cue "$cue" --no-report --no-history \
     2>"$out/cue-$cue.err" || { echo "cue $cue: analyze failed: $(tail -1 "$out/cue-$cue.err")"; continue; }
   end=$(date +%s.%N)
-  python3 - "$out/cue-$cue/analysis.json" "$cue" "$(echo "$end - $start" | bc)" <<'EOF'
+  python3 - "$out/cue-$cue/analysis.json" "$cue" "$start" "$end" <<'EOF'
 import json, sys
 from collections import Counter
-path, cue, seconds = sys.argv[1], sys.argv[2], float(sys.argv[3])
+path, cue = sys.argv[1], sys.argv[2]
+seconds = float(sys.argv[4]) - float(sys.argv[3])
 a = json.load(open(path))
 frames = a["frames"]
 names = a["keypoints"]
