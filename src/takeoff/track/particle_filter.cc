@@ -87,6 +87,14 @@ constexpr std::array<Partition, 4> kPartitions = {kRootAndTrunk, kLegs, kArms, k
 
 constexpr int kChunk = 8;  // particles per parallel chunk
 
+// The same observation model with a detector whose left and right do not
+// matter (a swapped pair costs nothing): what judges a mirror image.
+PoseScorer SideBlind(const PoseScorer& scorer) {
+  ScoringOptions options = scorer.options();
+  options.cue_swap_penalty = 0;
+  return PoseScorer(scorer.skeleton(), scorer.solids(), scorer.camera(), options);
+}
+
 bool IsTrunkDof(int dof) {
   return dof <= static_cast<int>(Dof::kLeftClavicleProtraction) ||
          dof == static_cast<int>(Dof::kRightClavicleElevation) ||
@@ -107,7 +115,7 @@ double FeetClearance(const Skeleton& skeleton, const Pose& pose) {
 
 ParticleFilter::ParticleFilter(const PoseScorer& scorer, const ParticleFilterOptions& options,
                                double fps)
-    : scorer_(scorer), options_(options) {
+    : scorer_(scorer), side_blind_scorer_(SideBlind(scorer)), options_(options) {
   options_.Check();
   CheckOption(fps > 0, "fps", fps, "must be > 0");
   noise_scale_ = std::sqrt(30.0 / fps);
@@ -334,20 +342,18 @@ void ParticleFilter::TryMirrors(const FrameTarget& target) {
   normal.z() = 0;
   if (normal.norm() < 1e-6) return;
   normal.normalize();
-  // Which reading is right is for the image to say: the detector's left and
-  // right are what a mirror image exchanges, so its term is left out of the
-  // comparison (it still shapes each local fit). The baseline is the source
+  // Which reading is right is for the image to say, helped by where the
+  // detector sees the joints but not by which side it calls them: its left
+  // and right are what a mirror image exchanges, and a detector that swaps
+  // them for a few frames must not turn the body round. So both fits and
+  // the comparison use the side-blind scorer. The baseline is the source
   // fitted the same way, free of the motion prior, so neither side gains
   // from a fit the other did not get.
-  std::array<double, kMaxResiduals> residuals;
-  const auto image_cost = [&](const Pose& pose, const Particle& like) {
-    FitQuality quality;
-    scorer_.Residuals(pose, target, PriorFor(like), residuals.data(), &quality);
-    return quality.cost - quality.cue_cost;
-  };
+  const PoseScorer& judge = side_blind_scorer_;
   Pose refitted = source.pose;
-  LocalFit(scorer_, target, MotionPrior(), options_.fit, &fit_workspaces_[0], &refitted);
-  const double baseline = std::min(image_cost(source.pose, source), image_cost(refitted, source));
+  LocalFit(judge, target, MotionPrior(), options_.fit, &fit_workspaces_[0], &refitted);
+  const double baseline = std::min(judge.Cost(source.pose, target, PriorFor(source)),
+                                   judge.Cost(refitted, target, PriorFor(source)));
   Particle winner;
   double winner_cost = baseline * (1 - options_.mirror_margin);
   MirrorReading winning = MirrorReading::kSwapSides;
@@ -357,8 +363,8 @@ void ParticleFilter::TryMirrors(const FrameTarget& target) {
     mirrored.pose = MirroredPose(source.pose, normal, reading);
     mirrored.parent = source.parent;  // its ancestry, for the smoothing
     mirrored.parent_mirrored = true;
-    LocalFit(scorer_, target, MotionPrior(), options_.fit, &fit_workspaces_[0], &mirrored.pose);
-    const double cost = image_cost(mirrored.pose, mirrored);
+    LocalFit(judge, target, MotionPrior(), options_.fit, &fit_workspaces_[0], &mirrored.pose);
+    const double cost = judge.Cost(mirrored.pose, target, PriorFor(mirrored));
     if (cost < winner_cost) {
       mirrored.cost = scorer_.Cost(mirrored.pose, target, PriorFor(mirrored));
       winner = mirrored;

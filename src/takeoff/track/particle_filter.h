@@ -116,6 +116,7 @@ class ParticleFilter {
   }
 
   const PoseScorer& scorer_;
+  PoseScorer side_blind_scorer_;  // scorer_ with a swapped detector pair costing nothing
   ParticleFilterOptions options_;
   double noise_scale_ = 1;
   PoseVector noise_;      // process noise per step entry
