@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include <optional>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -67,6 +69,18 @@ void Draw(const Body& body, const Camera& camera, const Pose& pose, vision::Evid
   vision::ReplaceSilhouette(mask, evidence);
 }
 
+// The athlete box of the body drawn in `pose`.
+cv::Rect DrawnBox(const Body& body, const Camera& camera, const Pose& pose) {
+  vision::Evidence evidence;
+  Draw(body, camera, pose, &evidence);
+  return evidence.status.athlete_box;
+}
+
+// The floor point below the middle of a box's bottom edge, if the ray meets the floor.
+std::optional<Eigen::Vector3d> FloorBelow(const Camera& camera, const cv::Rect& box) {
+  return track::FloorPoint(camera, Eigen::Vector2d(box.x + 0.5 * box.width, box.y + box.height));
+}
+
 // A detector's view of a body: shoulders, hips and ankles at these rows.
 KeypointEvidence Detected(float shoulders, float hips, float ankles, float score = 0.8f) {
   KeypointEvidence k;
@@ -91,11 +105,9 @@ TEST(CameraPoseFromBox, FeetAboveTheHorizonPutTheCameraAtTheDefaultHeight) {
 TEST(SupportPoint, IsTheFloorPointForABodyStandingOnTheFloor) {
   const Body body;
   const Camera camera = LevelCamera(1.0);
-  vision::Evidence evidence;
-  Draw(body, camera, StandingOn(body, 0.2, 5.0, 0.0), &evidence);
-  const cv::Rect box = evidence.status.athlete_box;
+  const cv::Rect box = DrawnBox(body, camera, StandingOn(body, 0.2, 5.0, 0.0));
   const auto support = track::SupportPoint(camera, box, body.skeleton.Stature());
-  const auto floor = track::FloorPoint(camera, Eigen::Vector2d(box.x + 0.5 * box.width, box.y + box.height));
+  const auto floor = FloorBelow(camera, box);
   ASSERT_TRUE(support && floor);
   EXPECT_EQ(support->z(), 0.0);
   EXPECT_NEAR((*support - *floor).norm(), 0.0, 1e-9);
@@ -106,11 +118,9 @@ TEST(SupportPoint, FindsARaisedSupportWhereTheFeetAreAboveTheHorizon) {
   const Body body;
   const Camera camera = LevelCamera(1.5);
   for (double support_m : {1.6, 2.0}) {
-    vision::Evidence evidence;
-    Draw(body, camera, StandingOn(body, -0.3, 6.0, support_m), &evidence);
-    const cv::Rect box = evidence.status.athlete_box;
+    const cv::Rect box = DrawnBox(body, camera, StandingOn(body, -0.3, 6.0, support_m));
     ASSERT_LT(box.y + box.height, 120) << support_m;  // the feet above the horizon
-    ASSERT_FALSE(track::FloorPoint(camera, Eigen::Vector2d(box.x + 0.5 * box.width, box.y + box.height)));
+    ASSERT_FALSE(FloorBelow(camera, box));
     const auto support = track::SupportPoint(camera, box, body.skeleton.Stature());
     ASSERT_TRUE(support.has_value()) << support_m;
     // The drawn outline's round caps reach past the vertex and the soles: a few per cent of depth.
@@ -125,10 +135,8 @@ TEST(SupportPoint, FindsARaisedSupportBelowTheHorizonWhenTheFloorPointIsTooFar) 
   // meets the floor at 10 m, where its box would be a 2.5 m body.
   const Body body;
   const Camera camera = LevelCamera(1.0);
-  vision::Evidence evidence;
-  Draw(body, camera, StandingOn(body, 0.0, 4.0, 0.6), &evidence);
-  const cv::Rect box = evidence.status.athlete_box;
-  ASSERT_TRUE(track::FloorPoint(camera, Eigen::Vector2d(box.x + 0.5 * box.width, box.y + box.height)));
+  const cv::Rect box = DrawnBox(body, camera, StandingOn(body, 0.0, 4.0, 0.6));
+  ASSERT_TRUE(FloorBelow(camera, box));
   const auto support = track::SupportPoint(camera, box, body.skeleton.Stature());
   ASSERT_TRUE(support.has_value());
   EXPECT_NEAR(support->z(), 0.6, 0.1);
