@@ -152,7 +152,7 @@ inline io::AnalysisFile SyntheticAnalysis(const SyntheticAnalysisSpec& spec = {}
     const double v = j.takeoff_speed_mps;
     const double up = v * std::sin(angle * deg), across = v * std::cos(angle * deg);
     j.what_if.push_back(
-        {angle, up * up / (2 * kGravity), across * 2 * up / kGravity, 2 * up / kGravity});
+        {angle, up * up / (2 * kGravity), across * 2 * up / kGravity, 2 * up / kGravity, std::nullopt});
   }
   j.optimum_angle_deg = 80.0;
   j.advice = "Jump more steeply.";
