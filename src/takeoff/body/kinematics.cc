@@ -3,7 +3,6 @@
 #include "takeoff/geom/rotation.h"
 
 namespace takeoff {
-namespace {
 
 Axis AxisOf(SignedAxis axis) {
   switch (axis) {
@@ -17,6 +16,8 @@ Axis AxisOf(SignedAxis axis) {
       return Axis::kZ;
   }
 }
+
+namespace {
 
 double SignOf(SignedAxis axis) {
   return (axis == SignedAxis::kMinusX || axis == SignedAxis::kMinusY ||

@@ -12,8 +12,12 @@
 #include "takeoff/body/skeleton.h"
 #include "takeoff/core/keypoints.h"
 #include "takeoff/geom/rigid3.h"
+#include "takeoff/geom/rotation.h"
 
 namespace takeoff {
+
+// The coordinate axis of a signed one (the joint table's rotation axes).
+Axis AxisOf(SignedAxis axis);
 
 // world_from_segment for every segment, indexed by Segment.
 using SegmentPoses = std::array<Rigid3d, kNumSegments>;

@@ -60,7 +60,7 @@ std::vector<io::WhatIfRecord> SameSpeedWhatIf(double speed, double h0, double h1
     if (disc < 0) continue;
     const double t = (vz + std::sqrt(disc)) / kGravity;
     rows.push_back({static_cast<double>(angle_deg), vz * vz / (2 * kGravity),
-                    speed * std::cos(a) * t, t});
+                    speed * std::cos(a) * t, t, std::nullopt});
   }
   return rows;
 }

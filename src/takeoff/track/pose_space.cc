@@ -4,6 +4,7 @@
 #include <array>
 #include <string_view>
 
+#include "takeoff/body/kinematics.h"
 #include "takeoff/geom/rotation.h"
 
 namespace takeoff::track {
@@ -52,16 +53,6 @@ std::array<int, kNumJointDofs> MirrorDofs() {
   return mirror;
 }
 
-Axis UnsignedAxis(SignedAxis axis) {
-  switch (axis) {
-    case SignedAxis::kPlusX:
-    case SignedAxis::kMinusX: return Axis::kX;
-    case SignedAxis::kPlusY:
-    case SignedAxis::kMinusY: return Axis::kY;
-    default: return Axis::kZ;
-  }
-}
-
 }  // namespace
 
 Pose MirroredPose(const Pose& pose, const Eigen::Vector3d& normal, MirrorReading reading) {
@@ -83,7 +74,7 @@ Pose MirroredPose(const Pose& pose, const Eigen::Vector3d& normal, MirrorReading
   for (int i = 0; i < kNumJointDofs; ++i) {
     const bool swap = reading == MirrorReading::kSwapSides;
     const double angle = pose.joint_angles[swap ? kMirror[i] : i];
-    const bool same_axis = UnsignedAxis(kDofTable[i].axis) == kept;
+    const bool same_axis = AxisOf(kDofTable[i].axis) == kept;
     // Swapping sides keeps lateral-axis (x) rotations of paired DOFs through
     // their mirrored axes; midline DOFs follow the rule as they are.
     out.joint_angles[i] = same_axis ? angle : -angle;
