@@ -366,10 +366,14 @@ Eigen::Vector3d Forward(const Pose& pose) {
 TEST(ParticleFilter, TurnsRoundWhenItsMirrorImageExplainsTheFrameBetter) {
   // Started facing the wrong way (the crouch's mirror image, whose knees
   // cannot bend backwards), the filter finds the true facing from its
-  // mirror-image proposals; without them it stays turned round.
+  // mirror-image proposals; without them it stays turned round. A detector
+  // sees the joints, as in the product; it calls their sides wrongly, and
+  // which side it calls them must not matter.
   const World world;
   const Pose truth = CrouchPose(world);
   DrawnFrame frame(world, truth);
+  const KeypointEvidence cue = CueOf(world, truth, /*swap=*/true);
+  frame.target.SetKeypoints(&cue);
   Eigen::Vector3d normal = truth.root_position - world.camera.world_from_camera().translation;
   normal.z() = 0;
   const Pose wrong = MirroredPose(truth, normal.normalized(), MirrorReading::kReverseFront);

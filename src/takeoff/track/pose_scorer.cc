@@ -18,6 +18,7 @@ void ScoringOptions::Check() const {
   CheckOption(edge_gradient > 0, "scoring.edge_gradient", edge_gradient, "must be > 0");
   CheckOption(cover_samples >= 16 && cover_samples <= kMaxCoverSamples, "scoring.cover_samples", cover_samples, "must be in [16, 256]");
   CheckOption(equilibrium_weight >= 0, "scoring.equilibrium_weight", equilibrium_weight, "must be >= 0");
+  CheckOption(off_sagittal_weight >= 0, "scoring.off_sagittal_weight", off_sagittal_weight, "must be >= 0");
   CheckOption(floor_sigma_m > 0, "scoring.floor_sigma_m", floor_sigma_m, "must be > 0");
   CheckOption(support_sigma_m > 0, "scoring.support_sigma_m", support_sigma_m, "must be > 0");
   CheckOption(support_weight >= 0, "scoring.support_weight", support_weight, "must be >= 0");
@@ -66,10 +67,25 @@ void FrameTarget::Prepare(const vision::Evidence& evidence, int max_samples) {
   }
 }
 
+namespace {
+
+// Whether a DOF moves a segment out of the body's sagittal plane.
+bool IsOffSagittal(const DofInfo& dof) {
+  return dof.name.ends_with("_abduction") || dof.name.ends_with("_rotation") ||
+         dof.name.ends_with("_lateral_flexion");
+}
+
+}  // namespace
+
 PoseScorer::PoseScorer(const Skeleton& skeleton, const BodySolids& solids, const Camera& camera,
                        const ScoringOptions& options)
     : skeleton_(skeleton), solids_(solids), camera_(camera), options_(options) {
   options_.Check();
+  for (int i = 0; i < kNumJointDofs; ++i) {
+    const double weight =
+        options_.equilibrium_weight * (IsOffSagittal(kDofTable[i]) ? options_.off_sagittal_weight : 1.0);
+    equilibrium_scale_[i] = std::sqrt(weight) / kDofTable[i].spread;
+  }
   // The detector's joints are the model's joint centres (segment origins);
   // the nose is the front of the head's solid, halfway up.
   auto set = [&](CueJoint joint, Segment segment) { cue_points_[static_cast<int>(joint)].segment = segment; };
@@ -263,9 +279,8 @@ double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const 
   n += kNumCueJoints;
 
   // Priors: equilibria, motion, floor.
-  const double eq = std::sqrt(options_.equilibrium_weight);
   for (int i = 0; i < kNumJointDofs; ++i) {
-    residuals[n++] = eq * (pose.joint_angles[i] - kDofTable[i].equilibrium) / kDofTable[i].spread;
+    residuals[n++] = equilibrium_scale_[i] * (pose.joint_angles[i] - kDofTable[i].equilibrium);
   }
   if (prior.active) {
     const PoseVector off = Difference(pose, prior.predicted);

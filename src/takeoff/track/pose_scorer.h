@@ -57,6 +57,9 @@ struct ScoringOptions {
   float edge_gradient = 0.15f;    // gradient magnitude counted as a full edge, > 0
   int cover_samples = 160;        // silhouette pixels sampled per frame, 16..kMaxCoverSamples
   double equilibrium_weight = 1.0;  // weight of the joint equilibria, >= 0
+  // Extra factor on the equilibria of the DOFs that leave the sagittal plane
+  // (abductions, rotations, lateral flexions), >= 0: one camera sees them worst.
+  double off_sagittal_weight = 4.0;
   double floor_sigma_m = 0.01;    // feet or hands below the floor, metres, > 0
   double support_sigma_m = 0.03;  // lowest foot or hand point above the floor: scale of the pull, metres, > 0
   double support_weight = 25.0;   // its cost is weight * log(1 + (height / sigma)^2), >= 0
@@ -66,7 +69,7 @@ struct ScoringOptions {
   float cue_sigma_px = 4.0f;      // detector precision, pixels (at least one heatmap cell), > 0
   float cue_clamp = 3.0f;         // beyond this many sigma a joint's cost grows only logarithmically, > 0
   float cue_min_score = 0.2f;     // joints the detector scores below this are ignored, [0, 1]
-  float cue_swap_penalty = 2.0f;  // cost of a limb whose detected sides are swapped, sigma^2 units, >= 0
+  float cue_swap_penalty = 1.5f;  // cost of a limb whose detected sides are swapped, sigma^2 units, >= 0
   void Check() const;             // throws InvalidOptions naming the field
 };
 
@@ -159,6 +162,7 @@ class PoseScorer {
                     double* residuals) const;
 
   std::array<CueJointPoint, kNumCueJoints> cue_points_;
+  std::array<double, kNumJointDofs> equilibrium_scale_;  // sqrt of each DOF's weight / its spread
   Skeleton skeleton_;
   BodySolids solids_;
   Camera camera_;
