@@ -710,6 +710,7 @@ void JumpMetricsOptions::Check() const {
   CheckOption(min_fall_fraction >= 0.0 && min_fall_fraction <= 1.0, "min_fall_fraction",
               min_fall_fraction, "0 <= min_fall_fraction <= 1");
   body.Check();
+  stance_depth.Check();
   CheckOption(min_frame_confidence >= 0.0 && min_frame_confidence <= 1.0, "min_frame_confidence",
               min_frame_confidence, "0 <= min_frame_confidence <= 1");
   CheckOption(max_fit_residual_m > 0.0, "max_fit_residual_m", max_fit_residual_m,
@@ -986,6 +987,38 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
       support.up_time_s = std::clamp(up, support.down_time_s, series.samples[after].time_s);
     }
     jump.hand_supports = supports;
+
+    // Noisy poses seen by a known camera: the flight's depth from the stance
+    // either side, each airborne COM moved along its camera ray to it, and
+    // the arcs refitted on the COM so placed (flight_depth.h). With hand
+    // supports one line spans all arcs.
+    if (noisy && options.camera) {
+      const std::optional<DepthLine> depth =
+          StanceDepthLine(series, contact, takeoff_time, landing_time, previous_landing + 1,
+                          num_frames - 1, options.stance_depth);
+      if (depth) {
+        const Eigen::Vector3d centre = options.camera->world_from_camera().translation;
+        for (Arc& arc : arcs) {
+          std::vector<double> times, weights;
+          std::vector<Eigen::Vector3d> positions;
+          for (const int k : arc.fit_frames) {
+            const BodySample& sample = series.samples[k];
+            const std::optional<Eigen::Vector3d> placed =
+                OnRayAtDepth(centre, sample.com_in_world, depth->At(sample.time_s));
+            if (!placed) continue;
+            times.push_back(sample.time_s);
+            positions.push_back(*placed);
+            weights.push_back(std::max(PriorWeight(sample), 1e-3));
+          }
+          if (static_cast<int>(times.size()) < options.min_flight_frames) continue;
+          RobustBallisticOptions robust;
+          robust.gravity_mps2 = g;
+          arc.fit = FitBallisticRobust(times, positions, weights, robust);
+        }
+        jump.flight_fit = arcs.front().fit;
+        jump.landing_fit = arcs.back().fit;
+      }
+    }
 
     // Kinematics from the fits: take-off from the first arc, landing from the last.
     jump.takeoff_velocity_mps = first_fit.VelocityAt(takeoff_time);

@@ -13,6 +13,7 @@
 #include "takeoff/core/error.h"
 #include "takeoff/pipeline/frame_angles.h"
 #include "takeoff/pipeline/recognition.h"
+#include "takeoff/track/camera_setup.h"
 
 namespace takeoff::pipeline {
 namespace {
@@ -224,6 +225,13 @@ PoseAnalysis AnalyzePoses(io::AnalysisFile&& poses, const PoseAnalysisOptions& o
   JumpAnalysisOptions jump_options = options.jumps;  // the athlete's mass model for the rotation
   if (poses.athlete.mass_kg > 0.0) jump_options.metrics.body.mass_kg = poses.athlete.mass_kg;
   jump_options.metrics.body.sex = poses.athlete.sex == io::Sex::kMale ? Sex::kMale : Sex::kFemale;
+  // The file's camera, when it is placed above the floor, gives tracked
+  // flights their depth from the stance (biomech/flight_depth.h).
+  const io::CameraFile& camera = poses.camera;
+  if (options.camera_depth && !jump_options.metrics.camera && camera.pose &&
+      camera.image_width > 0 && camera.image_height > 0 && camera.fx > 0.0 && camera.fy > 0.0) {
+    jump_options.metrics.camera = track::CameraOf(camera);
+  }
   result.jumps = AnalyzeJumps(series, jump_options);
   recognize::Recognition recognition;
   if (options.recognize_skills && result.jumps.success) {
