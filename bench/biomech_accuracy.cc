@@ -30,7 +30,9 @@
 // were found, height and speed errors, the fit. The other flags change
 // JumpMetricsOptions for both columns (ablations): --feet-instants
 // (com_instants = false), --min-fall-fraction, --min-kink-gain, --com-search-s,
-// --stance-s.
+// --stance-s; --no-camera-depth fits the tracked flight depth as it is
+// (no camera, the older path) and --stance-depth-s sets the stance window
+// that gives the flight its depth (StanceDepthOptions::window_s).
 
 #include <algorithm>
 #include <array>
@@ -167,6 +169,7 @@ bool IsMocap(const fs::path& clip) {
 bool g_print_jumps = false;
 // Jump metric options of both columns (the defaults unless flags change them).
 takeoff::JumpMetricsOptions g_metrics;
+bool g_camera_depth = true;  // --no-camera-depth: the tracked depth in flight as it is
 
 const char* MethodName(takeoff::InstantMethod method) {
   switch (method) {
@@ -183,6 +186,7 @@ void ScoreClip(const fs::path& clip, const takeoff::io::AnalysisFile& truth,
   const takeoff::eval::EvalOptions eval_options;
   takeoff::pipeline::PoseAnalysisOptions options;
   options.jumps.metrics = g_metrics;
+  options.camera_depth = g_camera_depth;
   takeoff::pipeline::PoseAnalysisOptions biomech_options = options;
   biomech_options.recognize_skills = false;
   const auto start = std::chrono::steady_clock::now();
@@ -386,7 +390,7 @@ void PrintSummary(const Errors& truth, const Errors* tracked) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
-    std::fprintf(stderr, "usage: biomech_accuracy DEVSET_DIR [--analysis-dir DIR] [--jumps] [--feet-instants] [--min-fall-fraction F] [--min-kink-gain G] [--com-search-s S] [--stance-s S]\n");
+    std::fprintf(stderr, "usage: biomech_accuracy DEVSET_DIR [--analysis-dir DIR] [--jumps] [--feet-instants] [--min-fall-fraction F] [--min-kink-gain G] [--com-search-s S] [--stance-s S] [--no-camera-depth] [--stance-depth-s S]\n");
     return 2;
   }
   try {
@@ -405,6 +409,10 @@ int main(int argc, char** argv) {
         g_metrics.com_search_time_s = std::stod(argv[++a]);
       } else if (std::strcmp(argv[a], "--min-kink-gain") == 0 && a + 1 < argc) {
         g_metrics.min_kink_gain = std::stod(argv[++a]);
+      } else if (std::strcmp(argv[a], "--no-camera-depth") == 0) {
+        g_camera_depth = false;
+      } else if (std::strcmp(argv[a], "--stance-depth-s") == 0 && a + 1 < argc) {
+        g_metrics.stance_depth.window_s = std::stod(argv[++a]);
       } else if (std::strcmp(argv[a], "--stance-s") == 0 && a + 1 < argc) {
         g_metrics.com_flight.stance_time_s = std::stod(argv[++a]);
       } else {
