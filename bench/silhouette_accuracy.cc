@@ -135,6 +135,10 @@ void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* option
     options->appearance_model = value != 0.0f;
     return;
   }
+  if (name == "peel_outline") {
+    options->peel_outline = value != 0.0f;
+    return;
+  }
   if (name == "refine_outline") {
     options->refine_outline = value != 0.0f;
     return;

@@ -77,6 +77,18 @@ BENCHMARK(BM_EvidenceWithoutAppearance)
     ->Args({640, 480})
     ->Unit(benchmark::kMillisecond);
 
+// The same with the outline refinement testing every pixel within 2 px of
+// the outline instead of peeling the outer ring (the code before it).
+void BM_EvidenceWithoutPeel(benchmark::State& state) {
+  EvidenceOptions options;
+  options.peel_outline = false;
+  RunEvidence(state, options);
+}
+BENCHMARK(BM_EvidenceWithoutPeel)
+    ->Args({320, 240})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond);
+
 // Learning the background from 48 frames (the first pass of `takeoff evidence`).
 void BM_LearnBackground(benchmark::State& state) {
   cv::setNumThreads(1);

@@ -189,6 +189,31 @@ TEST(EvidenceExtractor, DarkClothingOfTheBackgroundsHueIsNotShadow) {
   EXPECT_LT(cv::countNonZero(evidence.silhouette(shorts)), shorts.area() / 2);
 }
 
+TEST(EvidenceExtractor, OutlineRefinementPeelsOnlyTheOuterRing) {
+  // A seam in the second column from the body's left edge, of a colour near
+  // the background's (the wall 15 levels lighter), down to the feet. It is
+  // within 2 px of the outline, but not at it: athlete on both sides, so it
+  // is no mixed pixel of the outline, and the refinement keeps it.
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(12);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  cv::Mat frame = scene.clone();
+  const cv::Mat truth = DrawPerson(&frame, cv::Rect(70, 20, 16, 60));
+  const cv::Rect seam(71, 40, 1, 40);
+  scene(seam).convertTo(frame(seam), CV_8UC3, 1.0, 15.0);
+  Evidence evidence;
+  extractor.Compute(AddNoise(frame, rng), &evidence);
+  EXPECT_GT(cv::countNonZero(evidence.silhouette(seam)), seam.area() * 9 / 10);
+  EXPECT_GT(Iou(evidence.silhouette, truth), 0.9);
+  // Judging every pixel within 2 px of the outline cuts the seam out (the
+  // test above is not vacuous): the core's colour is the body's.
+  EvidenceOptions options;
+  options.peel_outline = false;
+  EvidenceExtractor every(LearnEmpty(scene, rng), options);
+  every.Compute(AddNoise(frame, rng), &evidence);
+  EXPECT_LT(cv::countNonZero(evidence.silhouette(seam)), seam.area() / 2);
+}
+
 // A person with two legs (torso and head by DrawPerson above them); returns
 // the mask. The gap between the legs is `gap` pixels wide.
 cv::Mat DrawTwoLeggedPerson(cv::Mat* frame, int x, int gap, cv::Scalar colour) {

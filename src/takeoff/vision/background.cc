@@ -151,7 +151,12 @@ BackgroundModel BackgroundLearner::LearnAgain(const BackgroundModel& first,
   const int rows = samples_.front().rows, cols = samples_.front().cols;
   std::vector<cv::Mat> free(static_cast<size_t>(n));
   {
-    EvidenceExtractor extractor(first);
+    // The outline refinement judging every pixel within 2 px of the outline
+    // (not peeling): measured better for the passes (dev set 0.8316 ->
+    // 0.8324, 19 0.657 -> 0.684; docs/vision.md), why was not traced.
+    EvidenceOptions evidence_options;
+    evidence_options.peel_outline = false;
+    EvidenceExtractor extractor(first, evidence_options);
     Evidence evidence;
     const cv::Mat kernel = cv::getStructuringElement(
         cv::MORPH_ELLIPSE, cv::Size(2 * options_.second_pass_margin + 1, 2 * options_.second_pass_margin + 1));

@@ -476,6 +476,17 @@ void EvidenceExtractor::RefineOutline(const cv::Mat& bgr, const cv::Rect& box, c
     const float* mean = background_.mean().ptr<float>(y);
     for (int x = box.x; x < box.x + box.width; ++x) {
       if (out[x] == 0 || core[x] != 0) continue;
+      if (options_.peel_outline) {
+        // Only the outer ring: a pixel with a 4-neighbour off the silhouette
+        // (or off the image). Mixed pixels lie at the outline; a pixel
+        // deeper in whose colour the nearby core lacks (a thin or textured
+        // limb judged against one fallback colour) is the athlete's.
+        const uint8_t* up = y > 0 ? silhouette->ptr<uint8_t>(y - 1) : nullptr;
+        const uint8_t* down = y + 1 < bgr.rows ? silhouette->ptr<uint8_t>(y + 1) : nullptr;
+        const bool outer = x == 0 || x + 1 == bgr.cols || up == nullptr || down == nullptr ||
+                           out[x - 1] == 0 || out[x + 1] == 0 || up[x] == 0 || down[x] == 0;
+        if (!outer) continue;
+      }
       const int b = in[3 * x], g = in[3 * x + 1], rr = in[3 * x + 2];
       float to_background = 0.0f;
       for (int c = 0; c < 3; ++c) {

@@ -107,6 +107,9 @@ struct EvidenceOptions {
   float appearance_min_samples = 400.0f;  // pixels each colour model needs before it is used, >= 0
   bool refine_outline = true;        // reclassify the outline's mixed pixels by the nearer colour
                                      // (athlete nearby or background): coverage >= 1/2
+  bool peel_outline = true;          // ... testing only the outer ring in each of its passes
+                                     // (peeling the halo from outside in), not every pixel
+                                     // within 2 px of the outline
   float update_rate = 0.0f;          // live cameras: blend rate of background pixels, [0, 1)
   void Check() const;                // throws InvalidOptions naming the field
 };
