@@ -120,6 +120,7 @@ void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* option
       {"fragment_margin", &options->fragment_margin},
       {"shadow_piece_share", &options->shadow_piece_share},
       {"appearance_min_samples", &options->appearance_min_samples},
+      {"outline_chroma_weight", &options->outline_chroma_weight},
   };
   for (const Field& field : fields) {
     if (name == field.name) {

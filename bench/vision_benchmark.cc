@@ -77,11 +77,12 @@ BENCHMARK(BM_EvidenceWithoutAppearance)
     ->Args({640, 480})
     ->Unit(benchmark::kMillisecond);
 
-// The same with the outline refinement testing every pixel within 2 px of
-// the outline instead of peeling the outer ring (the code before it).
+// The same with the outline refinement as before session 7: every pixel
+// within 2 px of the outline judged (no peel), Euclidean colour distances.
 void BM_EvidenceWithoutPeel(benchmark::State& state) {
   EvidenceOptions options;
   options.peel_outline = false;
+  options.outline_chroma_weight = 1.0f;
   RunEvidence(state, options);
 }
 BENCHMARK(BM_EvidenceWithoutPeel)

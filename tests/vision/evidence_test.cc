@@ -214,6 +214,36 @@ TEST(EvidenceExtractor, OutlineRefinementPeelsOnlyTheOuterRing) {
   EXPECT_LT(cv::countNonZero(evidence.silhouette(seam)), seam.area() / 2);
 }
 
+TEST(EvidenceExtractor, OutlineRefinementWeighsTheLumaOverTheSmearedChroma) {
+  // A column just left of the body with the wall's luma but most (83 %) of
+  // the body's chroma: what 4:2:0 video makes of the wall beside an edge.
+  // In luma it is wall, so it is not athlete; by the Euclidean distance over
+  // B, G, R (outline_chroma_weight 1) it is nearer the body's colour.
+  const cv::Mat scene = MakeBackground(kSize);
+  cv::RNG rng(13);
+  EvidenceExtractor extractor(LearnEmpty(scene, rng));
+  cv::Mat frame = scene.clone();
+  const cv::Scalar body(40, 30, 200);
+  DrawPerson(&frame, cv::Rect(70, 20, 16, 60), body);
+  const cv::Rect halo(69, 36, 1, 40);
+  for (int y = halo.y; y < halo.y + halo.height; ++y) {
+    const cv::Vec3b wall = scene.at<cv::Vec3b>(y, halo.x);
+    float d[3];
+    for (int c = 0; c < 3; ++c) d[c] = static_cast<float>(body[c]) - wall[c];
+    const float luma = 0.114f * d[0] + 0.587f * d[1] + 0.299f * d[2];
+    cv::Vec3b& out = frame.at<cv::Vec3b>(y, halo.x);
+    for (int c = 0; c < 3; ++c) out[c] = cv::saturate_cast<uint8_t>(wall[c] + 0.83f * (d[c] - luma));
+  }
+  Evidence evidence;
+  extractor.Compute(AddNoise(frame, rng), &evidence);
+  EXPECT_LT(cv::countNonZero(evidence.silhouette(halo)), halo.area() / 5);
+  EvidenceOptions options;
+  options.outline_chroma_weight = 1.0f;
+  EvidenceExtractor euclidean(LearnEmpty(scene, rng), options);
+  euclidean.Compute(AddNoise(frame, rng), &evidence);
+  EXPECT_GT(cv::countNonZero(evidence.silhouette(halo)), halo.area() * 4 / 5);
+}
+
 // A person with two legs (torso and head by DrawPerson above them); returns
 // the mask. The gap between the legs is `gap` pixels wide.
 cv::Mat DrawTwoLeggedPerson(cv::Mat* frame, int x, int gap, cv::Scalar colour) {
@@ -380,6 +410,14 @@ TEST(EvidenceOptions, CheckNamesTheField) {
     FAIL() << "no error";
   } catch (const InvalidOptions& e) {
     EXPECT_NE(std::string(e.what()).find("strong_sigmas"), std::string::npos);
+  }
+  EvidenceOptions weights;
+  weights.outline_chroma_weight = 1.5f;
+  try {
+    weights.Check();
+    FAIL() << "no error";
+  } catch (const InvalidOptions& e) {
+    EXPECT_NE(std::string(e.what()).find("outline_chroma_weight"), std::string::npos);
   }
 }
 

@@ -151,11 +151,14 @@ BackgroundModel BackgroundLearner::LearnAgain(const BackgroundModel& first,
   const int rows = samples_.front().rows, cols = samples_.front().cols;
   std::vector<cv::Mat> free(static_cast<size_t>(n));
   {
-    // The outline refinement judging every pixel within 2 px of the outline
-    // (not peeling): measured better for the passes (dev set 0.8316 ->
-    // 0.8324, 19 0.657 -> 0.684; docs/vision.md), why was not traced.
+    // The outline refinement as it was before the peel and the luma weight
+    // (every pixel within 2 px of the outline judged, Euclidean colour
+    // distances): measured better for the passes (with the peel here too,
+    // dev set 0.8316 against 0.8324, 19 0.657 against 0.684;
+    // docs/vision.md), why was not traced.
     EvidenceOptions evidence_options;
     evidence_options.peel_outline = false;
+    evidence_options.outline_chroma_weight = 1.0f;
     EvidenceExtractor extractor(first, evidence_options);
     Evidence evidence;
     const cv::Mat kernel = cv::getStructuringElement(

@@ -258,6 +258,8 @@ void EvidenceOptions::Check() const {
               shadow_piece_share, "0 < shadow_piece_share <= 1");
   CheckOption(appearance_min_samples >= 0.0f, "appearance_min_samples", appearance_min_samples,
               "appearance_min_samples >= 0");
+  CheckOption(outline_chroma_weight >= 0.0f && outline_chroma_weight <= 1.0f,
+              "outline_chroma_weight", outline_chroma_weight, "0 <= outline_chroma_weight <= 1");
   CheckOption(fragment_margin >= 0.0f, "fragment_margin", fragment_margin, "fragment_margin >= 0");
   CheckOption(max_camera_shift_px > 0.0f, "max_camera_shift_px", max_camera_shift_px,
               "max_camera_shift_px > 0");
@@ -488,16 +490,20 @@ void EvidenceExtractor::RefineOutline(const cv::Mat& bgr, const cv::Rect& box, c
         if (!outer) continue;
       }
       const int b = in[3 * x], g = in[3 * x + 1], rr = in[3 * x + 2];
-      float to_background = 0.0f;
-      for (int c = 0; c < 3; ++c) {
-        const float d = static_cast<float>(in[3 * x + c]) - gain * mean[3 * x + c];
-        to_background += d * d;
-      }
+      // Colour distances with the chroma weighed against the luma (whose
+      // 3 Y^2 is the squared distance of a grey step of Y levels).
+      const float w = options_.outline_chroma_weight, wy = 3.0f * (1.0f - w);
+      auto distance = [w, wy](float db, float dg, float dr) {
+        const float luma = 0.114f * db + 0.587f * dg + 0.299f * dr;
+        return w * (db * db + dg * dg + dr * dr) + wy * luma * luma;
+      };
+      const float to_background = distance(b - gain * mean[3 * x], g - gain * mean[3 * x + 1],
+                                           rr - gain * mean[3 * x + 2]);
       // The nearest core colour in the window; without core (a thin limb),
       // the most contrasted silhouette pixel of the window.
-      int to_athlete = std::numeric_limits<int>::max();
+      float to_athlete = std::numeric_limits<float>::max();
       float best_contrast = -1.0f;
-      int fallback = std::numeric_limits<int>::max();
+      float fallback = std::numeric_limits<float>::max();
       for (int yy = std::max(0, y - r); yy <= std::min(bgr.rows - 1, y + r); ++yy) {
         const uint8_t* s = silhouette->ptr<uint8_t>(yy);
         const uint8_t* k = core_.ptr<uint8_t>(yy);
@@ -505,8 +511,7 @@ void EvidenceExtractor::RefineOutline(const cv::Mat& bgr, const cv::Rect& box, c
         const float* contrast = contrast_.ptr<float>(yy);
         for (int xx = std::max(0, x - r); xx <= std::min(bgr.cols - 1, x + r); ++xx) {
           if (s[xx] == 0) continue;
-          const int db = q[3 * xx] - b, dg = q[3 * xx + 1] - g, dr = q[3 * xx + 2] - rr;
-          const int d2 = db * db + dg * dg + dr * dr;
+          const float d2 = distance(q[3 * xx] - b, q[3 * xx + 1] - g, q[3 * xx + 2] - rr);
           if (k[xx] != 0) {
             to_athlete = std::min(to_athlete, d2);
           } else if (contrast[xx] > best_contrast) {
@@ -515,9 +520,9 @@ void EvidenceExtractor::RefineOutline(const cv::Mat& bgr, const cv::Rect& box, c
           }
         }
       }
-      if (to_athlete == std::numeric_limits<int>::max()) to_athlete = fallback;
+      if (to_athlete == std::numeric_limits<float>::max()) to_athlete = fallback;
       // Marked 1 (still "in" for the neighbours' tests), cleared below.
-      if (static_cast<float>(to_athlete) > to_background) out[x] = 1;
+      if (to_athlete > to_background) out[x] = 1;
     }
   }
   for (int y = box.y; y < box.y + box.height; ++y) {

@@ -107,6 +107,11 @@ struct EvidenceOptions {
   float appearance_min_samples = 400.0f;  // pixels each colour model needs before it is used, >= 0
   bool refine_outline = true;        // reclassify the outline's mixed pixels by the nearer colour
                                      // (athlete nearby or background): coverage >= 1/2
+  float outline_chroma_weight = 0.5f;  // in that test, colour distances are w |d|^2 +
+                                       // (1 - w) 3 Y(d)^2 (Y: Rec. 601 luma): the chroma
+                                       // weighs w against the luma, which 4:2:0 video keeps at
+                                       // full resolution while it smears the chroma across
+                                       // edges; 1 = Euclidean over B, G, R; [0, 1]
   bool peel_outline = true;          // ... testing only the outer ring in each of its passes
                                      // (peeling the halo from outside in), not every pixel
                                      // within 2 px of the outline
