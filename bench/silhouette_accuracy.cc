@@ -120,6 +120,7 @@ void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* option
       {"fragment_margin", &options->fragment_margin},
       {"shadow_piece_share", &options->shadow_piece_share},
       {"appearance_min_samples", &options->appearance_min_samples},
+      {"outline_chroma_weight", &options->outline_chroma_weight},
   };
   for (const Field& field : fields) {
     if (name == field.name) {
@@ -133,6 +134,10 @@ void SetOption(const std::string& text, takeoff::vision::EvidenceOptions* option
   }
   if (name == "appearance_model") {
     options->appearance_model = value != 0.0f;
+    return;
+  }
+  if (name == "peel_outline") {
+    options->peel_outline = value != 0.0f;
     return;
   }
   if (name == "refine_outline") {
