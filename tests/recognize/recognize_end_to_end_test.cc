@@ -283,6 +283,57 @@ TEST(RecognizeWithFlights, FlightsTooCloseForThePhaseChainsStillGetTheirSkills) 
   EXPECT_NE(r.phases[landing], Phase::kFlight);
 }
 
+// A tracker that finds the athlete only during the run-up: the jump starts
+// at the first frame with a pose, not at frame 0 (lost frames have no
+// features, so the decoder carries the run-up through them).
+TEST(RecognizeWithFlights, JumpStartsAtTheFirstFrameWithAPose) {
+  const io::AnalysisFile truth = Truth(io::Skill::kSplitLeap, 783);
+  recognize::FeatureSeries features =
+      recognize::ComputeFeatures(pipeline::BodySeriesFromAnalysisFile(truth, truth.video.fps));
+  ASSERT_EQ(truth.jumps.size(), 1u);
+  const recognize::Flight flight{static_cast<int>(truth.jumps[0].takeoff_frame),
+                                 static_cast<int>(truth.jumps[0].landing_frame)};
+  const int found = static_cast<int>(truth.jumps[0].start_frame) + 10;  // mid run-up
+  ASSERT_LT(found + 10, flight.takeoff_frame);
+  for (int t = 0; t < found; ++t) {
+    features.valid[t] = false;
+    features.values.col(t).setZero();
+  }
+  const recognize::Recognition r =
+      recognize::RecognizeWithFlights(*recognize::ShippedModel(), features, {flight});
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_EQ(r.jumps.size(), 1u);
+  EXPECT_EQ(r.jumps[0].skill, "split_leap");
+  EXPECT_GE(r.jumps[0].start_frame, found);
+  EXPECT_LE(r.jumps[0].start_frame, found + 2);
+}
+
+// A run-up's crouch lasts 0.12 s and a tracker's noise can make it look like
+// standing: the run-up still belongs to the jump. The crouch's and push's
+// frames are given the features of the first (standing) frame.
+TEST(RecognizeWithFlights, RunUpWhoseCrouchReadsAsStandingStillStartsTheJump) {
+  const io::AnalysisFile truth = Truth(io::Skill::kSplitLeap, 784);
+  recognize::FeatureSeries features =
+      recognize::ComputeFeatures(pipeline::BodySeriesFromAnalysisFile(truth, truth.video.fps));
+  ASSERT_EQ(truth.jumps.size(), 1u);
+  const io::JumpRecord& jump = truth.jumps[0];
+  int crouch = -1;
+  for (const io::FrameRecord& f : truth.frames) {
+    if (f.phase == io::Phase::kCrouch && crouch < 0) crouch = static_cast<int>(f.frame);
+  }
+  ASSERT_GT(crouch, jump.start_frame + 10);  // a run-up
+  for (int t = crouch; t < jump.takeoff_frame - 1; ++t) {
+    features.values.col(t) = features.values.col(0);
+  }
+  const recognize::Recognition r = recognize::RecognizeWithFlights(
+      *recognize::ShippedModel(), features,
+      {{static_cast<int>(jump.takeoff_frame), static_cast<int>(jump.landing_frame)}});
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_EQ(r.jumps.size(), 1u);
+  EXPECT_LE(std::abs(r.jumps[0].start_frame - static_cast<int>(jump.start_frame)), 3)
+      << "truth " << jump.start_frame << " crouch " << crouch;
+}
+
 // A tracker gets one feature badly wrong for a whole flight (hip abduction
 // read in depth): with the model's robust emissions that feature costs every
 // class the same bounded amount, and the other features still give the

@@ -193,16 +193,32 @@ Recognition RecognizeWithFlights(const RecognizerModel& model, const FeatureSeri
       r.phases[t] = Phase::kFlight;
     }
   }
+  // A jump's frames are frames with a pose: its start and end stop at a lost frame.
+  const auto phase_at = [&](int t) {
+    return features.valid[t] ? r.phases[t] : Phase::kOther;
+  };
+  // A run-up's crouch is short (0.12 s in the training motion), shorter than
+  // the features' smoothing window, and the decoder may read it as standing;
+  // a stand no longer than that window between a run-up and the take-off
+  // does not end the run-up.
+  const int run_up_gap =
+      static_cast<int>(std::lround(model.features.smoothing_window_s * features.fps));
   for (RecognizedJump& jump : r.jumps) {
     int start = std::clamp(jump.takeoff_frame, 0, frames - 1);
     while (start > 0 &&
-           (r.phases[start - 1] == Phase::kCrouch || r.phases[start - 1] == Phase::kTakeoff)) {
+           (phase_at(start - 1) == Phase::kCrouch || phase_at(start - 1) == Phase::kTakeoff)) {
       --start;
     }
     // A run-up belongs to the jump (formats.md: start of the countermovement or run-up).
-    while (start > 0 && r.phases[start - 1] == Phase::kApproach) --start;
+    int before_stand = start;
+    while (before_stand > 0 && start - before_stand < run_up_gap &&
+           phase_at(before_stand - 1) == Phase::kStand) {
+      --before_stand;
+    }
+    if (before_stand > 0 && phase_at(before_stand - 1) == Phase::kApproach) start = before_stand;
+    while (start > 0 && phase_at(start - 1) == Phase::kApproach) --start;
     int end = std::clamp(jump.landing_frame, 0, frames - 1);
-    while (end + 1 < frames && r.phases[end + 1] == Phase::kLanding) ++end;
+    while (end + 1 < frames && phase_at(end + 1) == Phase::kLanding) ++end;
     jump.start_frame = std::min(start, jump.takeoff_frame);
     jump.end_frame = std::max(end, jump.landing_frame);
   }
