@@ -71,6 +71,23 @@ TEST(ModelFromJson, RobustEmissionCapRoundTripsAndMustNotBeNegative) {
   EXPECT_EQ(ModelFromJson(j.dump(), "model.json").emission_max_z, 0.0);
 }
 
+TEST(ModelFromJson, BoundaryShiftsRoundTripAndAreBounded) {
+  Json j = Shipped();
+  j["boundary_shift_s"] = {{"start", -0.05}, {"end", 0.1}};
+  const RecognizerModel m = ModelFromJson(j.dump(), "model.json");
+  EXPECT_EQ(m.start_shift_s, -0.05);
+  EXPECT_EQ(m.end_shift_s, 0.1);
+  EXPECT_EQ(Json::parse(ModelToJson(m))["boundary_shift_s"]["end"], 0.1);
+  j["boundary_shift_s"]["end"] = 3.0;
+  EXPECT_NE(ReadError(j.dump()).find(".boundary_shift_s.end"), std::string::npos);
+  j["boundary_shift_s"].erase("end");
+  EXPECT_NE(ReadError(j.dump()).find(".boundary_shift_s.end"), std::string::npos);
+  j.erase("boundary_shift_s");  // files from before the field: no shift
+  const RecognizerModel old = ModelFromJson(j.dump(), "model.json");
+  EXPECT_EQ(old.start_shift_s, 0.0);
+  EXPECT_EQ(old.end_shift_s, 0.0);
+}
+
 TEST(ModelFromJson, LastChainMustBeTheGenericOne) {
   Json j = Shipped();
   j["chains"].erase(j["chains"].size() - 1);

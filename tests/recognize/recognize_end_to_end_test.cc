@@ -334,6 +334,42 @@ TEST(RecognizeWithFlights, RunUpWhoseCrouchReadsAsStandingStillStartsTheJump) {
       << "truth " << jump.start_frame << " crouch " << crouch;
 }
 
+// The model's learned boundary corrections move each jump's start and end by
+// that many seconds, the gained frames taking the jump's phases, and never
+// past its own take-off and landing.
+TEST(RecognizeWithFlights, BoundaryShiftsMoveTheStartAndEndWithinTheJump) {
+  const io::AnalysisFile truth = Truth(io::Skill::kTuckJump, 785);
+  const recognize::FeatureSeries features =
+      recognize::ComputeFeatures(pipeline::BodySeriesFromAnalysisFile(truth, truth.video.fps));
+  ASSERT_EQ(truth.jumps.size(), 1u);
+  const recognize::Flight flight{static_cast<int>(truth.jumps[0].takeoff_frame),
+                                 static_cast<int>(truth.jumps[0].landing_frame)};
+  RecognizerModel model = *recognize::ShippedModel();
+  model.start_shift_s = model.end_shift_s = 0.0;
+  const recognize::Recognition plain = recognize::RecognizeWithFlights(model, features, {flight});
+  ASSERT_TRUE(plain.success) << plain.message;
+  const recognize::RecognizedJump& p = plain.jumps.at(0);
+  model.start_shift_s = -4.0 / features.fps;
+  model.end_shift_s = 3.0 / features.fps;
+  const recognize::Recognition shifted = recognize::RecognizeWithFlights(model, features, {flight});
+  ASSERT_TRUE(shifted.success) << shifted.message;
+  const recognize::RecognizedJump& s = shifted.jumps.at(0);
+  EXPECT_EQ(s.start_frame, p.start_frame - 4);
+  EXPECT_EQ(s.end_frame, p.end_frame + 3);
+  EXPECT_EQ(s.skill, p.skill);
+  for (int t = s.start_frame; t < p.start_frame; ++t) {
+    EXPECT_EQ(shifted.phases[t], plain.phases[p.start_frame]) << t;
+  }
+  for (int t = p.end_frame + 1; t <= s.end_frame; ++t) EXPECT_EQ(shifted.phases[t], Phase::kLanding);
+  model.start_shift_s = 1.0;  // later than the take-off: held at it
+  model.end_shift_s = -1.0;   // earlier than the landing: held at it
+  const recognize::Recognition held = recognize::RecognizeWithFlights(model, features, {flight});
+  ASSERT_TRUE(held.success) << held.message;
+  EXPECT_EQ(held.jumps.at(0).start_frame, flight.takeoff_frame);
+  EXPECT_EQ(held.jumps.at(0).end_frame, flight.landing_frame);
+  EXPECT_EQ(held.phases[p.start_frame], Phase::kStand);
+}
+
 // A tracker gets one feature badly wrong for a whole flight (hip abduction
 // read in depth): with the model's robust emissions that feature costs every
 // class the same bounded amount, and the other features still give the

@@ -185,6 +185,9 @@ std::string ModelToJson(const RecognizerModel& model) {
   j["unknown_test"] = {{"ratio_threshold", model.ratio_threshold},
                        {"novelty_threshold", model.novelty_threshold}};
   if (model.emission_max_z > 0.0) j["emission_max_z"] = model.emission_max_z;
+  if (model.start_shift_s != 0.0 || model.end_shift_s != 0.0) {
+    j["boundary_shift_s"] = {{"start", model.start_shift_s}, {"end", model.end_shift_s}};
+  }
   Json states = Json::array();
   for (const ModelState& s : model.states) {
     states.push_back({{"phase", std::string(PhaseName(s.phase))},
@@ -304,6 +307,15 @@ RecognizerModel ModelFromJson(std::string_view text, const std::string& label) {
   if (j.contains("emission_max_z")) {
     m.emission_max_z = r.Number(j["emission_max_z"], ".emission_max_z");
     if (!(m.emission_max_z >= 0.0)) r.Fail(".emission_max_z", "must be >= 0");
+  }
+  if (j.contains("boundary_shift_s")) {
+    const Json& shift = j["boundary_shift_s"];
+    m.start_shift_s = r.Number(r.Field(shift, "start", ".boundary_shift_s"),
+                               ".boundary_shift_s.start");
+    m.end_shift_s =
+        r.Number(r.Field(shift, "end", ".boundary_shift_s"), ".boundary_shift_s.end");
+    if (!(std::abs(m.start_shift_s) <= 1.0)) r.Fail(".boundary_shift_s.start", "must be in [-1, 1]");
+    if (!(std::abs(m.end_shift_s) <= 1.0)) r.Fail(".boundary_shift_s.end", "must be in [-1, 1]");
   }
   if (j.contains("motion_prior")) {
     const Json& prior = j["motion_prior"];

@@ -86,6 +86,13 @@ struct RecognizerModel {
     return emission_max_z > 0.0 ? emission_max_z * emission_max_z
                                 : std::numeric_limits<double>::infinity();
   }
+  // Learned corrections of a decoded jump's start and end, seconds (added):
+  // the median of truth minus decoded over the training jumps (the tracked
+  // ones when there are any). The last landing frames and the first crouch
+  // frames look like standing, so the decoded boundaries are biased; 0 in
+  // files without the field.
+  double start_shift_s = 0.0;
+  double end_shift_s = 0.0;
   std::vector<PhaseMotionStats> motion_stats;
   std::string training_note;  // what it was trained on (free text)
 

@@ -89,6 +89,41 @@ void Classify(const RecognizerModel& model, const RecognizerOptions& options, in
   }
 }
 
+// Applies the model's learned start and end corrections to every jump,
+// within its own frames: a start no later than its take-off and after the
+// previous jump's landing, an end no earlier than its landing and before the
+// next take-off, neither on a lost frame. Frames the jump gains take the
+// phase of its first (last) frame; frames it loses become `stand`.
+void ShiftBoundaries(const RecognizerModel& model, const FeatureSeries& features,
+                     Recognition* r) {
+  const int frames = features.size();
+  const int start_shift = static_cast<int>(std::lround(model.start_shift_s * features.fps));
+  const int end_shift = static_cast<int>(std::lround(model.end_shift_s * features.fps));
+  if ((start_shift == 0 && end_shift == 0) || frames == 0) return;
+  for (size_t k = 0; k < r->jumps.size(); ++k) {
+    RecognizedJump& jump = r->jumps[k];
+    const int lowest = k > 0 ? r->jumps[k - 1].landing_frame + 1 : 0;
+    const int highest = k + 1 < r->jumps.size() ? r->jumps[k + 1].takeoff_frame - 1 : frames - 1;
+    const int old_start = jump.start_frame, old_end = jump.end_frame;
+    int start = std::clamp(old_start + start_shift, std::min(lowest, old_start),
+                           std::max(old_start, jump.takeoff_frame));
+    while (start < old_start && !features.valid[start]) ++start;
+    int end = std::clamp(old_end + end_shift, std::min(old_end, jump.landing_frame),
+                         std::max(highest, old_end));
+    while (end > old_end && !features.valid[end]) --end;
+    if (old_start >= 0 && old_start < frames) {
+      for (int t = start; t < old_start; ++t) r->phases[t] = r->phases[old_start];
+    }
+    for (int t = old_start; t < start; ++t) r->phases[t] = Phase::kStand;
+    if (old_end >= 0 && old_end < frames) {
+      for (int t = old_end + 1; t <= end; ++t) r->phases[t] = r->phases[old_end];
+    }
+    for (int t = end + 1; t <= old_end; ++t) r->phases[t] = Phase::kStand;
+    jump.start_frame = start;
+    jump.end_frame = end;
+  }
+}
+
 }  // namespace
 
 void RecognizerOptions::Check() const {
@@ -222,6 +257,7 @@ Recognition RecognizeWithFlights(const RecognizerModel& model, const FeatureSeri
     jump.start_frame = std::min(start, jump.takeoff_frame);
     jump.end_frame = std::max(end, jump.landing_frame);
   }
+  ShiftBoundaries(model, features, &r);
   r.message = "recognised " + std::to_string(r.jumps.size()) + " jumps";
   return r;
 }

@@ -351,6 +351,35 @@ RecognizerModel TrainRecognizer(const std::vector<LabelledSequence>& originals,
   model.ratio_threshold = threshold(ratios, options.ratio_quantile);
   model.novelty_threshold = threshold(novelties, options.novelty_quantile);
 
+  // Boundary corrections: each original sequence decoded with its labelled
+  // flights, the decoded start and end against the labels.
+  if (options.learn_boundary_shift) {
+    const int stride = 1 + static_cast<int>(options.augment_noise_m.size());
+    std::vector<double> start_error[2], end_error[2];  // seconds, truth minus decoded
+    for (int si = 0; si < num_sequences; si += stride) {
+      const LabelledSequence& s = sequences[si];
+      if (s.jumps.empty()) continue;
+      std::vector<Flight> flights;
+      for (const LabelledJump& j : s.jumps) flights.push_back({j.takeoff_frame, j.landing_frame});
+      const Recognition r = RecognizeWithFlights(model, features[si], flights);
+      if (!r.success || r.jumps.size() != s.jumps.size()) continue;
+      for (size_t k = 0; k < s.jumps.size(); ++k) {
+        const LabelledJump& j = s.jumps[k];
+        if (j.skill == "unknown" || j.start_frame >= j.takeoff_frame ||
+            j.end_frame <= j.landing_frame || j.end_frame >= s.series.size()) {
+          continue;
+        }
+        start_error[s.tracked].push_back((j.start_frame - r.jumps[k].start_frame) / s.series.fps);
+        end_error[s.tracked].push_back((j.end_frame - r.jumps[k].end_frame) / s.series.fps);
+      }
+    }
+    const int kind = end_error[1].empty() ? 0 : 1;
+    if (!end_error[kind].empty()) {
+      model.start_shift_s = std::clamp(Quantile(start_error[kind], 0.5), -1.0, 1.0);
+      model.end_shift_s = std::clamp(Quantile(end_error[kind], 0.5), -1.0, 1.0);
+    }
+  }
+
   // Motion prior: joint-angle velocity statistics per (phase, class) and per phase.
   {
     struct Acc {

@@ -64,6 +64,11 @@ struct TrainingOptions {
   // metres, added to every keypoint and the COM (seeded: deterministic).
   std::vector<double> augment_noise_m = {0.01, 0.02, 0.04};
   uint32_t random_seed = 1;  // of the augmentation noise
+  // Learn RecognizerModel::start_shift_s and end_shift_s: the median error of
+  // the decoded start and end over the training jumps, from the tracked
+  // sequences when there are any (the poses the recognizer is run on), else
+  // from all.
+  bool learn_boundary_shift = true;
   void Check() const;        // throws InvalidOptions naming the field
 };
 
