@@ -4,21 +4,12 @@
 #include <string>
 
 #include "takeoff/core/error.h"
+#include "takeoff/core/statistics.h"
 
 namespace takeoff {
 namespace {
 
 constexpr double kMinAheadM = 0.1;  // a point this close to the camera plane has no usable ray
-
-double Median(std::vector<double> values) {
-  const size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + mid, values.end());
-  double median = values[mid];
-  if (values.size() % 2 == 0) {
-    median = 0.5 * (median + *std::max_element(values.begin(), values.begin() + mid));
-  }
-  return median;
-}
 
 }  // namespace
 

@@ -13,22 +13,13 @@
 
 #include "takeoff/biomech/rotation.h"
 #include "takeoff/core/error.h"
+#include "takeoff/core/statistics.h"
 
 namespace takeoff {
 namespace {
 
 // Frame classes for the flight search.
 enum class FrameState { kContact, kAir, kLost };
-
-double Median(std::vector<double> values) {
-  const size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + mid, values.end());
-  double median = values[mid];
-  if (values.size() % 2 == 0) {
-    median = 0.5 * (median + *std::max_element(values.begin(), values.begin() + mid));
-  }
-  return median;
-}
 
 // Noise-robust sub-frame instant of leaving (`rising`) or reaching the
 // floor from frames [begin, end]: for each frame whose feet are between
