@@ -80,7 +80,7 @@ SyntheticSeries DriftedJump(double noise_m, unsigned seed, double peak_m,
 
 JumpAnalysisOptions WithCamera() {
   JumpAnalysisOptions options;
-  options.metrics.camera = TestCamera();
+  options.metrics.camera_centre_m = TestCamera().world_from_camera().translation;
   return options;
 }
 

@@ -17,7 +17,7 @@
 // its depth replaced.
 //
 // Used by MeasureJumps() for noisy (tracked) poses when the camera is known
-// (JumpMetricsOptions::camera); truth poses never take this path.
+// (JumpMetricsOptions::camera_centre_m); truth poses never take this path.
 
 #include <optional>
 #include <vector>

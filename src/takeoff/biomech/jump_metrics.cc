@@ -983,12 +983,12 @@ std::vector<JumpMetrics> MeasureJumps(const BodySeries& series, const FootContac
     // either side, each airborne COM moved along its camera ray to it, and
     // the arcs refitted on the COM so placed (flight_depth.h). With hand
     // supports one line spans all arcs.
-    if (noisy && options.camera) {
+    if (noisy && options.camera_centre_m) {
       const std::optional<DepthLine> depth =
           StanceDepthLine(series, contact, takeoff_time, landing_time, previous_landing + 1,
                           num_frames - 1, options.stance_depth);
       if (depth) {
-        const Eigen::Vector3d centre = options.camera->world_from_camera().translation;
+        const Eigen::Vector3d& centre = *options.camera_centre_m;
         for (Arc& arc : arcs) {
           std::vector<double> times, weights;
           std::vector<Eigen::Vector3d> positions;

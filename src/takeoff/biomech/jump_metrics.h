@@ -37,7 +37,6 @@
 #include "takeoff/biomech/contact.h"
 #include "takeoff/biomech/flight_dynamics.h"
 #include "takeoff/biomech/flight_depth.h"
-#include "takeoff/geom/camera.h"
 #include "takeoff/motion/body_sample.h"
 
 namespace takeoff {
@@ -81,12 +80,13 @@ struct JumpMetricsOptions {
   // frames can tell) is a foot lift on the floor, not a jump; in [0, 1].
   double min_fall_fraction = 0.5;
   BodyInertiaOptions body;  // the athlete's mass and sex, for the rotation dynamics
-  // The camera that filmed the poses, when known. Noisy poses only: the
-  // flight's COM depth (world y) is then the line between the stance's
-  // median depths at the take-off and the landing, each airborne COM moved
-  // along its camera ray to it before the fits (flight_depth.h); unset, or
-  // when a stance end has too few frames, the tracked depth is fitted as it is.
-  std::optional<Camera> camera;
+  // The optical centre (world frame, metres) of the camera that filmed the
+  // poses, when known. Noisy poses only: the flight's COM depth (world y) is
+  // then the line between the stance's median depths at the take-off and the
+  // landing, each airborne COM moved along its camera ray to it before the
+  // fits (flight_depth.h); unset, or when a stance end has too few frames,
+  // the tracked depth is fitted as it is.
+  std::optional<Eigen::Vector3d> camera_centre_m;
   StanceDepthOptions stance_depth;  // the stance frames that give the depth
   // Honest numbers: a jump is flagged low_confidence when a frame it rests on
   // ([takeoff_frame, landing_frame]) is lost or has a confidence below

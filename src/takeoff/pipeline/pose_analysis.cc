@@ -228,9 +228,9 @@ PoseAnalysis AnalyzePoses(io::AnalysisFile&& poses, const PoseAnalysisOptions& o
   // The file's camera, when it is placed above the floor, gives tracked
   // flights their depth from the stance (biomech/flight_depth.h).
   const io::CameraFile& camera = poses.camera;
-  if (options.camera_depth && !jump_options.metrics.camera && camera.pose &&
+  if (options.camera_depth && !jump_options.metrics.camera_centre_m && camera.pose &&
       camera.image_width > 0 && camera.image_height > 0 && camera.fx > 0.0 && camera.fy > 0.0) {
-    jump_options.metrics.camera = track::CameraOf(camera);
+    jump_options.metrics.camera_centre_m = track::CameraOf(camera).world_from_camera().translation;
   }
   result.jumps = AnalyzeJumps(series, jump_options);
   recognize::Recognition recognition;

@@ -44,7 +44,7 @@ struct PoseAnalysisOptions {
   bool tradeoff_rows = true;  // also write the trade-off model's rows ("what_if_tradeoff")
   bool recognize_skills = true;  // skills and phases from the recognizer
   // Tracked (noisy) poses: the flight's depth from the file's camera and the
-  // stance (JumpMetricsOptions::camera), when the file's camera has a pose.
+  // stance (JumpMetricsOptions::camera_centre_m), when the file's camera has a pose.
   bool camera_depth = true;
   // The recognizer's model; null: the one shipped in data/models/. Not owned.
   const recognize::RecognizerModel* skill_model = nullptr;
