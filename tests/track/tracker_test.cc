@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "takeoff/body/anthropometry.h"
+#include "takeoff/core/error.h"
 #include "takeoff/geom/rotation.h"
 #include "takeoff/track/initialise.h"
 #include "takeoff/track/particle_filter.h"
@@ -225,6 +226,33 @@ KeypointEvidence CueOf(const World& world, const Pose& pose, bool swap = false) 
     }
   }
   return cue;
+}
+
+TEST(PoseScorer, TheOffSagittalEquilibriaWeighMoreAndANegativeWeightIsRefused) {
+  const World world;
+  const Pose truth = TruePose(world);
+  DrawnFrame frame(world, truth);
+  // The same 0.2 rad away from the equilibrium costs more in an abduction
+  // (off the sagittal plane) than the plain weight gives it.
+  PoseVector step = PoseVector::Zero();
+  step[kJointIndex + static_cast<int>(Dof::kLeftHipAbduction)] = 0.2;
+  const Pose abducted = ApplyStep(truth, step);
+  ScoringOptions plain;
+  plain.off_sagittal_weight = 1.0;
+  const PoseScorer flat(world.skeleton, world.solids, world.camera, plain);
+  const double firm_extra = world.scorer.Cost(abducted, frame.target, MotionPrior()) -
+                            world.scorer.Cost(truth, frame.target, MotionPrior());
+  const double flat_extra = flat.Cost(abducted, frame.target, MotionPrior()) -
+                            flat.Cost(truth, frame.target, MotionPrior());
+  EXPECT_GT(firm_extra, flat_extra + 0.5);
+  ScoringOptions bad;
+  bad.off_sagittal_weight = -1.0;
+  try {
+    PoseScorer refused(world.skeleton, world.solids, world.camera, bad);
+    FAIL() << "a negative off_sagittal_weight was accepted";
+  } catch (const InvalidOptions& error) {
+    EXPECT_NE(std::string(error.what()).find("off_sagittal_weight"), std::string::npos) << error.what();
+  }
 }
 
 TEST(PoseScorer, WithoutACueTheCostIsUnchanged) {
