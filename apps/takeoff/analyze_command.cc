@@ -33,6 +33,7 @@ struct AnalyzeFlags {
   std::string keypoints_file;
   std::string cue = "auto";
   double cue_weight = -1;     // -1: default
+  double region_weight = 0;   // 0: no region term
   double athlete_height = 0;  // 0: not given
   double athlete_mass = 0;    // 0: not given
   std::string sex = "female";
@@ -75,6 +76,10 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
   // (bench/track_accuracy.sh prints the trade-off) at two thirds of the CPU.
   if (flags.particles == 0 && options.keypoints != nullptr) options.tracker.filter.num_particles = 60;
   if (flags.cue_weight >= 0) options.tracker.scoring.cue_weight = static_cast<float>(flags.cue_weight);
+  if (flags.region_weight > 0) {
+    options.tracker.filter.region = true;
+    options.tracker.scoring.region_weight = static_cast<float>(flags.region_weight);
+  }
   options.tracker.filter.num_threads = flags.threads;
   options.tracker.filter.seed = flags.seed;
   if (flags.particles != 0) options.tracker.filter.num_particles = flags.particles;
@@ -134,6 +139,10 @@ Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global) {
       ->check(CLI::IsMember({"auto", "none", "movenet-lightning", "movenet-thunder"}));
   app->add_option("--cue-weight", flags->cue_weight, "Weight of the keypoint-detector term (default 30)")
       ->check(CLI::Range(0.0, 1000.0));
+  app->add_option("--region-weight", flags->region_weight,
+                  "Weight of the region term against the clone body's learned texture (paper Eq. 3; "
+                  "default 0: off, as measured worse on the synthetic clips: docs/tracking.md)")
+      ->check(CLI::Range(0.0, 10.0));
   app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 256));
   app->add_option("--particles", flags->particles, "Particles per hypothesis (default 60 with a keypoint cue, 120 without)")

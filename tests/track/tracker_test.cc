@@ -3,6 +3,7 @@
 // follows a moving body the same way with 1 and 2 threads, and a scene with
 // nobody in it gives only lost frames.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -303,6 +304,70 @@ TEST(PoseScorer, TheFloorHoldsAStandingBodyFirmlyButAFlightOnlyWeakly) {
   const double far = SupportCost(world, target, 0.45) - SupportCost(world, target, 0.40);
   EXPECT_GT(far, 0.0);
   EXPECT_LT(far, 0.3 * near);
+}
+
+// Paints `pose`'s segments into the evidence's colour planes, far ones
+// first so that near ones cover them: a blue shirt and head, red left limbs,
+// green right ones.
+void PaintColours(const World& world, const Pose& pose, vision::Evidence* evidence) {
+  SegmentPoses segments;
+  ForwardKinematics(world.skeleton, pose, &segments);
+  ImageCapsules capsules;
+  ProjectSolids(world.camera, world.solids, segments, &capsules);
+  std::array<int, kNumSegments> order;
+  for (int s = 0; s < kNumSegments; ++s) order[s] = s;
+  auto depth = [&](int s) { return capsules[s].depth_a + capsules[s].depth_b; };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return depth(a) > depth(b); });
+  for (int s : order) {
+    if (!capsules[s].visible) continue;
+    ImageCapsules one;
+    one[s] = capsules[s];
+    cv::Mat mask = cv::Mat::zeros(kHeight, kWidth, CV_8UC1);
+    DrawCapsules(one, &mask);
+    const bool left = (s >= static_cast<int>(Segment::kLeftClavicle) && s <= static_cast<int>(Segment::kLeftHand)) ||
+                      (s >= static_cast<int>(Segment::kLeftThigh) && s <= static_cast<int>(Segment::kLeftFoot));
+    const bool right = (s >= static_cast<int>(Segment::kRightClavicle) && s <= static_cast<int>(Segment::kRightHand)) ||
+                       (s >= static_cast<int>(Segment::kRightThigh) && s <= static_cast<int>(Segment::kRightFoot));
+    const float hue = left ? 0.0f : right ? 2.1f : 4.0f;
+    evidence->hue.setTo(hue, mask);
+    evidence->saturation.setTo(0.7f, mask);
+    evidence->intensity.setTo(left ? 0.6f : right ? 0.4f : 0.5f, mask);
+  }
+}
+
+TEST(PoseScorer, TheLearnedTextureTellsTheLegsApartWhereTheSilhouetteCannot) {
+  const World world;
+  const Pose truth = TruePose(world);
+  DrawnFrame frame(world, truth);
+  PaintColours(world, truth, &frame.evidence);
+  FrameTarget& target = frame.target;
+  target.Prepare(frame.evidence, 160);
+  ScoringOptions on;
+  on.region_weight = 1.0f;
+  const PoseScorer textured(world.skeleton, world.solids, world.camera, on);
+  ScoringOptions off;
+  off.region_weight = 0;
+  const PoseScorer without(world.skeleton, world.solids, world.camera, off);
+  // The same stance with the bent leg on the other side: in this side view
+  // nearly the same silhouette.
+  Pose swapped = truth;
+  std::swap(swapped.angle(Dof::kLeftHipFlexion), swapped.angle(Dof::kRightHipFlexion));
+  std::swap(swapped.angle(Dof::kLeftKneeFlexion), swapped.angle(Dof::kRightKneeFlexion));
+  auto extra = [&](const PoseScorer& scorer) {
+    return scorer.Cost(swapped, target, MotionPrior()) - scorer.Cost(truth, target, MotionPrior());
+  };
+  const double blind = extra(without);
+  // No texture learned (none set, or nothing seen yet): no region term.
+  EXPECT_EQ(extra(textured), blind);
+  BodyAppearance appearance;
+  appearance.Clear();
+  target.SetAppearance(&appearance);
+  EXPECT_EQ(extra(textured), blind);
+  // Ten frames of the true pose teach the texture; then the swap costs more.
+  for (int i = 0; i < 10; ++i) textured.Observe(truth, target, 30.0f, &appearance);
+  EXPECT_NEAR(appearance.colour(Segment::kLeftThigh, 1).x(), 0.7f, 1e-3f);  // red: s cos 0
+  EXPECT_GT(extra(textured), blind + 20.0);
+  EXPECT_EQ(extra(without), blind);
 }
 
 TEST(PoseScorer, TheCueDrawsJointsToTheDetectionsAndASwapCostsOnlyThePenalty) {

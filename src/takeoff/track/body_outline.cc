@@ -69,6 +69,8 @@ void ProjectSolids(const Camera& camera, const BodySolids& solids,
     if (!capsule.visible) continue;
     capsule.a = a->cast<float>();
     capsule.b = b->cast<float>();
+    capsule.depth_a = static_cast<float>(start.z());
+    capsule.depth_b = static_cast<float>(end.z());
     const Eigen::Vector3d u = cam_from_segment.rotation * solid.width_axis;
     const Eigen::Vector3d v = cam_from_segment.rotation * solid.depth_axis;
     const Eigen::Vector3d centre = 0.5 * (start + end);

@@ -45,6 +45,8 @@ struct ImageCapsule {
   float radius_a = 0;                           // half-width at a, pixels
   float radius_b = 0;                           // half-width at b, pixels
   bool visible = false;                         // both ends in front of the camera
+  float depth_a = 0;                            // camera depth of the spine start, metres
+  float depth_b = 0;                            // and of its end
 };
 
 // The projected body.

@@ -33,6 +33,8 @@ void ParticleFilterOptions::Check() const {
   CheckOption(prior_sigmas > 0, "filter.prior_sigmas", prior_sigmas, "must be > 0");
   CheckOption(mirror_every >= 0, "filter.mirror_every", mirror_every, "must be >= 0");
   CheckOption(mirror_margin >= 0, "filter.mirror_margin", mirror_margin, "must be >= 0");
+  CheckOption(region_memory >= 1, "filter.region_memory", region_memory, "must be >= 1");
+  CheckOption(region_min_fit >= 0 && region_min_fit <= 1, "filter.region_min_fit", region_min_fit, "must be in [0, 1]");
   CheckOption(cue_proposal_every >= 0, "filter.cue_proposal_every", cue_proposal_every, "must be >= 0");
   cue_proposal.Check();
   fit.Check();
@@ -140,6 +142,7 @@ ParticleFilter::ParticleFilter(const PoseScorer& scorer, const ParticleFilterOpt
 }
 
 void ParticleFilter::Reset(const Pose& pose) {
+  appearance_.Clear();
   for (Particle& p : particles_) {
     p.pose = pose;
     p.velocity.setZero();
@@ -266,7 +269,11 @@ void ParticleFilter::Resample(int64_t frame, int round) {
   particles_.swap(scratch_);
 }
 
-void ParticleFilter::Step(int64_t frame, const FrameTarget& target) {
+void ParticleFilter::Step(int64_t frame, const FrameTarget& frame_target) {
+  // The frame as this hypothesis scores it: with the texture it has learned.
+  scored_target_ = frame_target;
+  scored_target_.SetAppearance(options_.region ? &appearance_ : nullptr);
+  const FrameTarget& target = scored_target_;
   const int n = options_.num_particles;
   if (parents_.size() != static_cast<size_t>(n)) parents_.resize(n);
   Predict(frame);
@@ -322,6 +329,12 @@ void ParticleFilter::Step(int64_t frame, const FrameTarget& target) {
   scorer_.Residuals(best_pose_, target, quality_prior, residuals.data(), &best_quality_);
   g.quality = best_quality_;
   total_cost_ += best_quality_.cost;
+  // Frames fitted well teach the texture (a poor fit would teach the wrong
+  // segment the colours).
+  if (options_.region && best_quality_.inside_fraction >= options_.region_min_fit &&
+      best_quality_.cover_fraction >= options_.region_min_fit) {
+    scorer_.Observe(best_pose_, target, options_.region_memory, &appearance_);
+  }
   frame_ = frame;
   ++steps_;
 }

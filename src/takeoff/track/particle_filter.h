@@ -58,6 +58,14 @@ struct ParticleFilterOptions {
   // particles. 0: never.
   int mirror_every = 3;
   double mirror_margin = 0.15;
+  // The region term (pose_scorer.h): the clone body's texture, learned from
+  // the frames whose best particle has at least `region_min_fit` of its
+  // samples inside the silhouette and of the silhouette's covered, as a
+  // running mean over about `region_memory` observations of a ring. Off by
+  // default: on the synthetic clips it measured worse (docs/tracking.md).
+  bool region = false;
+  float region_memory = 30.0f;
+  double region_min_fit = 0.85;
   void Check() const;  // throws InvalidOptions naming the field
 };
 
@@ -76,7 +84,8 @@ class ParticleFilter {
 
   // Starts from `pose` (at rest), particles spread by the process noise.
   void Reset(const Pose& pose);
-  // Filters frame `frame` (strictly increasing between Resets).
+  // Filters frame `frame` (strictly increasing between Resets). `target`'s
+  // appearance is replaced by the texture this filter has learned.
   void Step(int64_t frame, const FrameTarget& target);
 
   // Frames filtered since Reset.
@@ -132,6 +141,8 @@ class ParticleFilter {
   int64_t steps_ = 0;
   int64_t frame_ = 0;
   const FrameTarget* target_ = nullptr;
+  FrameTarget scored_target_;   // the frame with appearance_ set on it
+  BodyAppearance appearance_;   // the clone body's texture, learned since Reset
   Pose best_pose_;
   FitQuality best_quality_;
   double total_cost_ = 0;

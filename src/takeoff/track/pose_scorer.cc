@@ -24,6 +24,10 @@ void ScoringOptions::Check() const {
   CheckOption(support_weight >= 0, "scoring.support_weight", support_weight, "must be >= 0");
   CheckOption(min_head_height_m >= 0, "scoring.min_head_height_m", min_head_height_m, "must be >= 0");
   CheckOption(shutter >= 0 && shutter <= 1, "scoring.shutter", shutter, "must be in [0, 1]");
+  CheckOption(region_weight >= 0, "scoring.region_weight", region_weight, "must be >= 0");
+  CheckOption(region_sigma > 0, "scoring.region_sigma", region_sigma, "must be > 0");
+  CheckOption(region_clamp > 0, "scoring.region_clamp", region_clamp, "must be > 0");
+  CheckOption(region_accuracy > 0, "scoring.region_accuracy", region_accuracy, "must be > 0");
   CheckOption(cue_weight >= 0, "scoring.cue_weight", cue_weight, "must be >= 0");
   CheckOption(cue_sigma_px > 0, "scoring.cue_sigma_px", cue_sigma_px, "must be > 0");
   CheckOption(cue_clamp > 0, "scoring.cue_clamp", cue_clamp, "must be > 0");
@@ -36,6 +40,7 @@ void FrameTarget::Prepare(const vision::Evidence& evidence, int max_samples) {
   gradient_magnitude_ = &evidence.gradient_magnitude;
   gradient_orientation_ = &evidence.gradient_orientation;
   keypoints_ = nullptr;
+  appearance_ = nullptr;
   num_samples_ = 0;
   area_ = 0;
   const cv::Rect box = evidence.status.athlete_box;
@@ -61,6 +66,16 @@ void FrameTarget::Prepare(const vision::Evidence& evidence, int max_samples) {
     }
     if (count <= max_samples || attempt == 3) {
       num_samples_ = std::min(count, max_samples);
+      const bool coloured = evidence.hue.size() == evidence.silhouette.size() &&
+                            evidence.saturation.size() == evidence.silhouette.size() &&
+                            evidence.intensity.size() == evidence.silhouette.size();
+      for (int i = 0; i < num_samples_; ++i) {
+        const int x = static_cast<int>(samples_[i].x());
+        const int y = static_cast<int>(samples_[i].y());
+        colours_[i] = coloured ? RegionColour(evidence.hue.at<float>(y, x), evidence.saturation.at<float>(y, x),
+                                              evidence.intensity.at<float>(y, x))
+                               : Eigen::Vector3f::Zero();
+      }
       return;
     }
     step *= std::sqrt(static_cast<double>(count) / max_samples) * 1.02;
@@ -110,7 +125,8 @@ PoseScorer::PoseScorer(const Skeleton& skeleton, const BodySolids& solids, const
 
 int PoseScorer::NumResiduals(const FrameTarget& target) const {
   return kNumSegments * (kInsideAlong * kInsideAcross + 2 * kEdgeAlong) +
-         target.num_cover_samples() + kNumCueJoints + kNumJointDofs + kNumPoseDofs + kNumFloorResiduals;
+         (target.appearance() ? 2 : 1) * target.num_cover_samples() + kNumCueJoints + kNumJointDofs +
+         kNumPoseDofs + kNumFloorResiduals;
 }
 
 namespace {
@@ -146,15 +162,22 @@ struct CapsuleQuery {
   float radius_a = 0;
   float radius_slope = 0;     // radius_b - radius_a
   float max_radius = 0;
+  float depth_a = 0;          // camera depth at a, metres
+  float depth_slope = 0;      // depth_b - depth_a
+  int segment = 0;
 };
 using CapsuleQueries = std::array<CapsuleQuery, kNumSegments>;
 
 // The visible capsules as queries; returns how many.
 int PrepareQueries(const ImageCapsules& capsules, CapsuleQueries* queries) {
   int n = 0;
-  for (const ImageCapsule& c : capsules) {
+  for (int s = 0; s < kNumSegments; ++s) {
+    const ImageCapsule& c = capsules[s];
     if (!c.visible) continue;
     CapsuleQuery& q = (*queries)[n++];
+    q.segment = s;
+    q.depth_a = c.depth_a;
+    q.depth_slope = c.depth_b - c.depth_a;
     q.a = c.a;
     q.ab = c.b - c.a;
     const float length2 = q.ab.squaredNorm();
@@ -182,6 +205,31 @@ float NearestCapsule(const CapsuleQueries& queries, int count, const Eigen::Vect
   }
   return best;
 }
+
+// The capsule in front at p: the nearest to the camera of those whose
+// outline, shrunk by `inset` pixels, contains p; its index in `queries` and
+// where along its spine (0..1) in `*along`; -1 where none does.
+int FrontCapsule(const CapsuleQueries& queries, int count, const Eigen::Vector2f& p, float inset, float* along) {
+  int front = -1;
+  float front_depth = std::numeric_limits<float>::infinity();
+  for (int i = 0; i < count; ++i) {
+    const CapsuleQuery& q = queries[i];
+    const Eigen::Vector2f ap = p - q.a;
+    const float t = std::clamp(ap.dot(q.ab) * q.inverse_length2, 0.0f, 1.0f);
+    const float radius = q.radius_a + t * q.radius_slope - inset;
+    if (radius <= 0 || (ap - t * q.ab).squaredNorm() >= radius * radius) continue;
+    const float depth = q.depth_a + t * q.depth_slope;
+    if (depth < front_depth) {
+      front_depth = depth;
+      front = i;
+      *along = t;
+    }
+  }
+  return front;
+}
+
+// Which ring of its segment a point `along` the spine (0..1) lies in.
+int RingAt(float along) { return std::clamp(static_cast<int>(along * kAppearanceRings), 0, kAppearanceRings - 1); }
 
 // Whether the expected motion is fast enough to smear the picture.
 bool MovesFast(const PoseVector& velocity) {
@@ -271,6 +319,29 @@ double PoseScorer::Residuals(const Pose& pose, const FrameTarget& target, const 
     cover_hits += d < 2.0f;
     d = std::clamp(d - options_.cover_tolerance_px, 0.0f, clamp);
     residuals[n++] = d / options_.cover_sigma_px;
+  }
+
+  // Region (Equation 3): the colour of the segment in front at each cover
+  // sample against the pixel's, where the texture has been learned there;
+  // no residuals at all without a texture.
+  if (const BodyAppearance* appearance = target.appearance()) {
+    for (int i = 0; i < target.num_cover_samples(); ++i) {
+      float residual = 0;
+      float along = 0;
+      const int front = FrontCapsule(queries, num_queries, target.cover_sample(i), 0.0f, &along);
+      if (front >= 0) {
+        const Segment segment = static_cast<Segment>(queries[front].segment);
+        const int ring = RingAt(along);
+        const float seen = appearance->observations(segment, ring);
+        if (seen > 0) {
+          const float accuracy = std::min(1.0f, seen / options_.region_accuracy);
+          const float difference = (target.cover_colour(i) - appearance->colour(segment, ring)).norm();
+          residual = std::sqrt(options_.region_weight * accuracy) *
+                     std::min(difference / options_.region_sigma, options_.region_clamp);
+        }
+      }
+      residuals[n++] = residual;
+    }
   }
 
   // Cue: each joint near one of the detector's candidates for it.
@@ -403,6 +474,24 @@ void PoseScorer::CueResiduals(const SegmentPoses& world_from_segment, const Keyp
 double PoseScorer::Cost(const Pose& pose, const FrameTarget& target, const MotionPrior& prior) const {
   std::array<double, kMaxResiduals> residuals;
   return Residuals(pose, target, prior, residuals.data());
+}
+
+void PoseScorer::Observe(const Pose& pose, const FrameTarget& target, float memory,
+                         BodyAppearance* appearance) const {
+  SegmentPoses world_from_segment;
+  ForwardKinematics(skeleton_, pose, &world_from_segment);
+  ImageCapsules capsules;
+  ProjectSolids(camera_, solids_, world_from_segment, &capsules);
+  CapsuleQueries queries;
+  const int num_queries = PrepareQueries(capsules, &queries);
+  // A pixel on an outline may be the background or the segment beside it.
+  constexpr float kInset = 1.0f;
+  for (int i = 0; i < target.num_cover_samples(); ++i) {
+    float along = 0;
+    const int front = FrontCapsule(queries, num_queries, target.cover_sample(i), kInset, &along);
+    if (front < 0) continue;
+    appearance->Observe(static_cast<Segment>(queries[front].segment), RingAt(along), target.cover_colour(i), memory);
+  }
 }
 
 }  // namespace takeoff::track

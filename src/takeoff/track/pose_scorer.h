@@ -14,6 +14,13 @@
 //   edge     the paper's edge error (Equation 2): on each segment's outline,
 //            1 - (normalised gradient magnitude x |cos| of the angle between
 //            the image gradient and the outline's normal);
+//   region   the paper's region error (Equation 3) against the clone
+//            body's texture (body_appearance.h), once frames have shown it:
+//            at each cover sample, the colour of the front-most segment
+//            there (its ring along the spine) against the pixel's colour,
+//            weighted by how often that ring has been seen and clamped
+//            (a limb in front of the trunk, skin against a shirt, is where
+//            the silhouette and the edges say least);
 //   cue      when a learned keypoint detector ran on the frame
 //            (keypoint_evidence.h): each model joint's distance to the
 //            nearest of that joint's candidates, in units of the detector's
@@ -41,6 +48,7 @@
 
 #include "takeoff/body/kinematics.h"
 #include "takeoff/geom/camera.h"
+#include "takeoff/track/body_appearance.h"
 #include "takeoff/track/body_outline.h"
 #include "takeoff/track/keypoint_evidence.h"
 #include "takeoff/vision/evidence.h"
@@ -65,6 +73,10 @@ struct ScoringOptions {
   double support_weight = 25.0;   // its cost is weight * log(1 + (height / sigma)^2), >= 0
   double min_head_height_m = 0.3; // head centre below this height is penalised, metres, >= 0
   float shutter = 0.5f;           // exposure as a fraction of the frame time, for the smear, [0, 1]
+  float region_weight = 0.05f;    // weight of one region residual at full accuracy, >= 0
+  float region_sigma = 0.1f;      // colour difference of one sigma (RegionColour units), > 0
+  float region_clamp = 3.0f;      // differences beyond this many sigma count as this, > 0
+  float region_accuracy = 10.0f;  // observations of a ring that give it full accuracy, > 0
   float cue_weight = 30.0f;       // weight of one detected joint at full score, >= 0
   float cue_sigma_px = 4.0f;      // detector precision, pixels (at least one heatmap cell), > 0
   float cue_clamp = 3.0f;         // beyond this many sigma a joint's cost grows only logarithmically, > 0
@@ -82,7 +94,7 @@ inline constexpr int kMaxCoverSamples = 256;
 inline constexpr int kNumFloorResiduals = 8;  // 4 foot and 2 hand points below the floor,
                                               // the lowest above it, the head too low
 inline constexpr int kMaxResiduals = kNumSegments * (kInsideAlong * kInsideAcross + 2 * kEdgeAlong) +
-                                     kMaxCoverSamples + kNumCueJoints + kNumJointDofs + kNumPoseDofs +
+                                     2 * kMaxCoverSamples + kNumCueJoints + kNumJointDofs + kNumPoseDofs +
                                      kNumFloorResiduals;
 
 // One frame's evidence as the scorer reads it. Prepare() once per frame.
@@ -98,19 +110,27 @@ class FrameTarget {
   const cv::Mat& gradient_orientation() const { return *gradient_orientation_; }
   int num_cover_samples() const { return num_samples_; }
   const Eigen::Vector2f& cover_sample(int i) const { return samples_[i]; }
+  // The image's colour there (RegionColour).
+  const Eigen::Vector3f& cover_colour(int i) const { return colours_[i]; }
   // Silhouette area, pixels.
   int silhouette_area() const { return area_; }
   // The detector's view of this frame (must outlive the target's use), or
   // nullptr for none. Prepare() clears it.
   void SetKeypoints(const KeypointEvidence* keypoints) { keypoints_ = keypoints; }
   const KeypointEvidence* keypoints() const { return keypoints_; }
+  // The clone body's learned texture for the region term (must outlive the
+  // target's use), or nullptr for no region term. Prepare() clears it.
+  void SetAppearance(const BodyAppearance* appearance) { appearance_ = appearance; }
+  const BodyAppearance* appearance() const { return appearance_; }
 
  private:
   const cv::Mat* distance_outside_ = nullptr;
   const cv::Mat* gradient_magnitude_ = nullptr;
   const cv::Mat* gradient_orientation_ = nullptr;
   const KeypointEvidence* keypoints_ = nullptr;
+  const BodyAppearance* appearance_ = nullptr;
   std::array<Eigen::Vector2f, kMaxCoverSamples> samples_;
+  std::array<Eigen::Vector3f, kMaxCoverSamples> colours_;
   int num_samples_ = 0;
   int area_ = 0;
 };
@@ -146,6 +166,10 @@ class PoseScorer {
                    double* residuals, FitQuality* quality = nullptr) const;
   // The cost alone.
   double Cost(const Pose& pose, const FrameTarget& target, const MotionPrior& prior) const;
+  // Teaches `appearance` the colours of `pose` in `target`'s frame: each
+  // cover sample well inside a segment's outline (and in front of any other
+  // there) is one observation of that segment's ring. No allocation.
+  void Observe(const Pose& pose, const FrameTarget& target, float memory, BodyAppearance* appearance) const;
 
   const Skeleton& skeleton() const { return skeleton_; }
   const Camera& camera() const { return camera_; }
