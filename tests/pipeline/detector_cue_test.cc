@@ -38,6 +38,17 @@ TEST(DetectorCue, APersonGivesCandidatesAtTheDecodedKeypointsFirst) {
       EXPECT_LE(evidence.candidates[j][k].score, evidence.candidates[j][k - 1].score);
     }
   }
+  // The face points beside the candidates: MoveNet's decoded nose, eyes and
+  // ears (COCO's first five), as they are; Clear() forgets them.
+  for (int f = 0; f < track::kNumFacePoints; ++f) {
+    const auto& point = detection.keypoints[f];
+    EXPECT_NEAR(evidence.face[f].pixel.x(), point.x, 1e-3) << f;
+    EXPECT_NEAR(evidence.face[f].pixel.y(), point.y, 1e-3) << f;
+    EXPECT_EQ(evidence.face[f].score, point.score) << f;
+  }
+  EXPECT_GT(evidence.face[static_cast<int>(track::FacePoint::kNose)].score, 0.0f);
+  evidence.Clear();
+  for (const auto& point : evidence.face) EXPECT_EQ(point.score, 0.0f);
 }
 
 TEST(DetectorCue, AFrameWithNobodyGivesTheParticlesNoPull) {

@@ -41,6 +41,11 @@ constexpr JointPair kJoints[] = {
     {CueJoint::kRightAnkle, CocoKeypoint::kRightAnkle},
 };
 
+// The face points, in track::FacePoint's order.
+constexpr CocoKeypoint kFace[track::kNumFacePoints] = {CocoKeypoint::kNose, CocoKeypoint::kLeftEye,
+                                                       CocoKeypoint::kRightEye, CocoKeypoint::kLeftEar,
+                                                       CocoKeypoint::kRightEar};
+
 }  // namespace
 
 void CandidatesFromHeads(const cue::KeypointDetector& detector, const cue::Detection& detection,
@@ -87,6 +92,11 @@ void CandidatesFromHeads(const cue::KeypointDetector& detector, const cue::Detec
         out->Add(pair.joint, Eigen::Vector2f(static_cast<float>(p.x), static_cast<float>(p.y)), value);
       }
     }
+  }
+  // The face: MoveNet's decoded points as they are, whatever their score.
+  for (int f = 0; f < track::kNumFacePoints; ++f) {
+    const cue::DetectedKeypoint& decoded = detection.keypoints[static_cast<int>(kFace[f])];
+    out->face[f] = {Eigen::Vector2f(static_cast<float>(decoded.x), static_cast<float>(decoded.y)), decoded.score};
   }
 }
 

@@ -18,8 +18,9 @@
 namespace takeoff::track {
 
 // The joints a COCO-style detector reports that the body model has a point
-// for (the eyes and ears are left out: they add little to the nose). Each
-// left joint is followed by its right one (the scorer pairs them).
+// for (the eyes and ears are not scored: they add little to the nose's
+// position; they travel beside, in KeypointEvidence::face). Each left joint
+// is followed by its right one (the scorer pairs them).
 enum class CueJoint : int {
   kNose = 0,
   kLeftShoulder,
@@ -44,14 +45,26 @@ struct CueCandidate {
   float score = 0;                                  // detector's belief, 0..1
 };
 
+// The face points a COCO-style detector reports, in its order. They are not
+// scored against the body model (it has no eyes or ears); the start reads
+// them for the athlete's facing (FaceCost in initialise.h).
+enum class FacePoint : int { kNose = 0, kLeftEye, kRightEye, kLeftEar, kRightEar };
+inline constexpr int kNumFacePoints = 5;
+
 // One frame's detections. Fixed-size: filled per frame without allocation.
 struct KeypointEvidence {
   std::array<std::array<CueCandidate, kMaxCueCandidates>, kNumCueJoints> candidates{};
   std::array<int, kNumCueJoints> count{};  // candidates per joint, 0..kMaxCueCandidates,
                                            // strongest first
   float cell_px = 1;  // the detector's resolution (heatmap cell) in image pixels, > 0
+  // The detector's own decoded face points, score 0 where it gave none
+  // (a file of keypoints, no detector). Beside the candidates, not among them.
+  std::array<CueCandidate, kNumFacePoints> face{};
 
-  void Clear() { count.fill(0); }
+  void Clear() {
+    count.fill(0);
+    face.fill(CueCandidate());
+  }
   bool empty() const {
     for (int c : count) {
       if (c > 0) return false;
