@@ -88,7 +88,62 @@ std::optional<float> PairRow(const KeypointEvidence& keypoints, CueJoint left, C
   return sum / n;
 }
 
+// The cue term's robust cost of `residual_px` at precision `sigma_px`.
+double RobustCost(double residual_px, double sigma_px, const ScoringOptions& scoring) {
+  const double c = scoring.cue_clamp;
+  const double r = residual_px / sigma_px;
+  return c * c * std::log1p(r * r / (c * c));
+}
+
 }  // namespace
+
+double FaceCost(const Camera& camera, double stature, const ScoringOptions& scoring,
+                const KeypointEvidence* keypoints, const Pose& pose) {
+  if (keypoints == nullptr) return 0;
+  const auto& face = keypoints->face;
+  const CueCandidate& nose = face[static_cast<int>(FacePoint::kNose)];
+  const CueCandidate& left_ear = face[static_cast<int>(FacePoint::kLeftEar)];
+  const CueCandidate& right_ear = face[static_cast<int>(FacePoint::kRightEar)];
+  const float min_score = scoring.cue_min_score;
+  const bool left_seen = left_ear.score >= min_score && left_ear.score > 0;
+  const bool right_seen = right_ear.score >= min_score && right_ear.score > 0;
+  const bool nose_seen = nose.score >= min_score && nose.score > 0;
+  if (!(left_seen || right_seen)) return 0;
+  // The pelvis' forward and left, horizontal (shorter as the body tips).
+  const Eigen::Quaterniond rotation = QuaternionFromRotationVector(pose.root_rotation);
+  Eigen::Vector3d forward = rotation * Eigen::Vector3d::UnitY();
+  forward.z() = 0;
+  const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(forward);
+  const Eigen::Vector3d& at = pose.root_position;
+  auto column = [&](const Eigen::Vector3d& point) -> std::optional<double> {
+    const auto pixel = camera.Project(point);
+    if (!pixel) return std::nullopt;
+    return pixel->x();
+  };
+  const double sigma = std::max<double>(scoring.cue_sigma_px, keypoints->cell_px);
+  double cost = 0;
+  if (nose_seen) {
+    const double ears = left_seen && right_seen ? 0.5 * (left_ear.pixel.x() + right_ear.pixel.x())
+                                                : (left_seen ? left_ear.pixel.x() : right_ear.pixel.x());
+    const auto ahead = column(at + kNoseAheadOfEars * stature * forward);
+    const auto centre = column(at);
+    if (ahead && centre) {
+      const float score = std::min(nose.score, left_seen && right_seen ? 0.5f * (left_ear.score + right_ear.score)
+                                                                       : (left_seen ? left_ear.score : right_ear.score));
+      cost += scoring.cue_weight * score * RobustCost((nose.pixel.x() - ears) - (*ahead - *centre), sigma, scoring);
+    }
+  }
+  if (left_seen && right_seen) {
+    const auto to_left = column(at + kHalfEarSpan * stature * left);
+    const auto to_right = column(at - kHalfEarSpan * stature * left);
+    if (to_left && to_right) {
+      const float score = std::min(left_ear.score, right_ear.score);
+      cost += scoring.cue_weight * score *
+              RobustCost((left_ear.pixel.x() - right_ear.pixel.x()) - (*to_left - *to_right), sigma, scoring);
+    }
+  }
+  return cost;
+}
 
 bool DetectorAllowsUprightStart(const KeypointEvidence* keypoints) {
   if (keypoints == nullptr || keypoints->empty()) return true;
@@ -109,7 +164,7 @@ bool DetectorAllowsUprightStart(const KeypointEvidence* keypoints) {
 
 std::vector<StartingPose> StartingPoses(const PoseScorer& scorer, const FrameTarget& target,
                                         const cv::Rect& box, int num_headings,
-                                        const LocalFitOptions& fit) {
+                                        const LocalFitOptions& fit, double face_weight) {
   std::vector<StartingPose> starts;
   if (!DetectorAllowsUprightStart(target.keypoints())) return starts;
   const auto feet = SupportPoint(scorer.camera(), box, scorer.skeleton().Stature());
@@ -123,10 +178,15 @@ std::vector<StartingPose> StartingPoses(const PoseScorer& scorer, const FrameTar
     start.pose.root_position.z() += feet->z();
     start.pose.root_rotation = start.heading * Eigen::Vector3d::UnitZ();
     start.cost = LocalFit(scorer, target, no_prior, fit, &workspace, &start.pose);
+    if (face_weight > 0) {
+      start.face_cost = face_weight * FaceCost(scorer.camera(), scorer.skeleton().Stature(), scorer.options(),
+                                               target.keypoints(), start.pose);
+    }
     starts.push_back(start);
   }
-  std::sort(starts.begin(), starts.end(),
-            [](const StartingPose& a, const StartingPose& b) { return a.cost < b.cost; });
+  std::sort(starts.begin(), starts.end(), [](const StartingPose& a, const StartingPose& b) {
+    return a.cost + a.face_cost < b.cost + b.face_cost;
+  });
   return starts;
 }
 

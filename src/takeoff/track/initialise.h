@@ -63,19 +63,45 @@ std::optional<Eigen::Vector3d> SupportPoint(const Camera& camera, const cv::Rect
 // tuck, a pike, upside down, lying): an upright start there is a wrong one.
 bool DetectorAllowsUprightStart(const KeypointEvidence* keypoints);
 
+// How far a detector puts the nose ahead of the ears in a profile, and half
+// the span between the ears seen frontally, as shares of the stature.
+// MoveNet's, measured on the dev set's side and back views at frame 0
+// (about 4 % and 8 % of the box height): the nose less far ahead than in a
+// head's anatomy (6 %), the span about a head's width (9 %).
+inline constexpr double kNoseAheadOfEars = 0.04;
+inline constexpr double kHalfEarSpan = 0.04;
+
+// What the detector's face (KeypointEvidence::face) says against the facing
+// of `pose`, whose skeleton has `stature`: the silhouette cannot tell front
+// from back, nor in a side view much of the heading about the vertical, but
+// the face can. Two readings, each scored like a cue joint (the scorer's
+// cue_weight × score, Cauchy-robust beyond cue_clamp σ, σ = max(cue_sigma_px,
+// one heatmap cell)): the nose's image column ahead of the ears' mean
+// (the side the athlete faces in the image) against the column offset of a
+// point kNoseAheadOfEars × stature ahead of the pelvis (its forward made
+// horizontal); and the left ear's column minus the right's (positive facing
+// the camera, negative facing away) against that of two points
+// kHalfEarSpan × stature to the pelvis' left and right. A reading whose
+// points score below cue_min_score is left out. 0 without a detector or a
+// face; it does not depend on the silhouette, and allocates nothing.
+double FaceCost(const Camera& camera, double stature, const ScoringOptions& scoring,
+                const KeypointEvidence* keypoints, const Pose& pose);
+
 // Candidate starting poses of an athlete standing in `box`: upright at the
 // SupportPoint of the box for the skeleton's stature, facing each of `num_headings` directions,
-// each fitted to `target` with the local minimisation. Sorted by cost, best
+// each fitted to `target` with the local minimisation. Sorted by cost plus
+// `face_weight` × FaceCost under the target's keypoints (none at 0), best
 // first. None when the target's keypoints do not allow an upright start
 // (DetectorAllowsUprightStart).
 struct StartingPose {
   Pose pose;
-  double cost = 0;
-  double heading = 0;  // radians, about world z, 0 = facing +y
+  double cost = 0;       // the local fit's
+  double face_cost = 0;  // face_weight × FaceCost of the fitted pose
+  double heading = 0;    // radians, about world z, 0 = facing +y
 };
 std::vector<StartingPose> StartingPoses(const PoseScorer& scorer, const FrameTarget& target,
                                         const cv::Rect& box, int num_headings,
-                                        const LocalFitOptions& fit);
+                                        const LocalFitOptions& fit, double face_weight = 0);
 
 // The clone body's first adaptation to the athlete: the scale of every
 // segment's cross-section (clothing, build) among `scales` whose best

@@ -23,6 +23,7 @@ void TrackerOptions::Check() const {
               min_confidence, "must be in [0, lost_confidence]");
   CheckOption(lost_after >= 1, "tracker.lost_after", lost_after, "must be >= 1");
   CheckOption(min_height_px >= 1, "tracker.min_height_px", min_height_px, "must be >= 1");
+  CheckOption(face_weight >= 0, "tracker.face_weight", face_weight, "must be >= 0");
 }
 
 double ConfidenceOf(const FitQuality& quality) {
@@ -55,7 +56,7 @@ bool Tracker::TryStart(int64_t frame, const vision::Evidence& evidence, const Ke
   target_.Prepare(evidence, options_.scoring.cover_samples);
   target_.SetKeypoints(keypoints);
   const std::vector<StartingPose> starts = StartingPoses(
-      scorer_, target_, evidence.status.athlete_box, options_.num_headings, options_.start_fit);
+      scorer_, target_, evidence.status.athlete_box, options_.num_headings, options_.start_fit, options_.face_weight);
   if (starts.empty()) return false;
   FitQuality quality;
   std::array<double, kMaxResiduals> residuals;
@@ -76,6 +77,8 @@ bool Tracker::TryStart(int64_t frame, const vision::Evidence& evidence, const Ke
     filter->Step(frame, target_);
     filters_.push_back(std::move(filter));
   }
+  face_cost_.assign(filters_.size(), 0.0);
+  AddFaceCosts(keypoints);
   pending_.push_back({frame, 0});
   low_streak_ = 0;
   mode_ = (filters_.size() > 1 && decision_frames_ > 0) ? Mode::kDeciding : Mode::kTracking;
@@ -100,12 +103,26 @@ void Tracker::EmitFiltered(bool all, std::vector<TrackedFrame>* finished) {
   }
 }
 
-void Tracker::EndTrack(int lost_tail, std::vector<TrackedFrame>* finished) {
-  if (mode_ == Mode::kDeciding) {
-    std::stable_sort(filters_.begin(), filters_.end(), [](const auto& a, const auto& b) {
-      return a->total_cost() < b->total_cost();
-    });
+void Tracker::AddFaceCosts(const KeypointEvidence* keypoints) {
+  if (keypoints == nullptr || options_.face_weight == 0) return;
+  for (size_t i = 0; i < filters_.size(); ++i) {
+    face_cost_[i] += options_.face_weight * FaceCost(scorer_.camera(), scorer_.skeleton().Stature(),
+                                                     scorer_.options(), keypoints, filters_[i]->best_pose());
   }
+}
+
+void Tracker::Decide() {
+  size_t best = 0;
+  for (size_t i = 1; i < filters_.size(); ++i) {
+    if (filters_[i]->total_cost() + face_cost_[i] < filters_[best]->total_cost() + face_cost_[best]) best = i;
+  }
+  if (best != 0) std::swap(filters_[0], filters_[best]);
+  filters_.resize(1);
+  face_cost_.resize(1);
+}
+
+void Tracker::EndTrack(int lost_tail, std::vector<TrackedFrame>* finished) {
+  if (mode_ == Mode::kDeciding) Decide();
   // Frames before the losing streak are final now; the streak's frames are lost.
   std::vector<Pending> tail;
   while (lost_tail-- > 0 && !pending_.empty()) {
@@ -149,6 +166,7 @@ void Tracker::Push(int64_t frame, const vision::Evidence& evidence, std::vector<
   for (auto& filter : filters_) filter->Step(frame, target_);
   pending_.push_back({frame, filters_[0]->num_steps() - 1});
   if (mode_ == Mode::kDeciding) {
+    AddFaceCosts(keypoints);
     double confidence = 0;
     for (const auto& filter : filters_) confidence = std::max(confidence, ConfidenceOf(filter->best_quality()));
     low_streak_ = confidence < options_.lost_confidence ? low_streak_ + 1 : 0;
@@ -157,10 +175,7 @@ void Tracker::Push(int64_t frame, const vision::Evidence& evidence, std::vector<
       return;
     }
     if (filters_[0]->num_steps() <= decision_frames_) return;
-    std::stable_sort(filters_.begin(), filters_.end(), [](const auto& a, const auto& b) {
-      return a->total_cost() < b->total_cost();
-    });
-    filters_.resize(1);
+    Decide();
     mode_ = Mode::kTracking;
     EmitFiltered(false, finished);
     return;

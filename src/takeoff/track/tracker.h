@@ -9,7 +9,10 @@
 // silhouette well enough, the best `hypotheses` headings (front/back and
 // left/right look alike in a silhouette) are each tracked by a particle filter
 // until `decision_frames` have passed; the hypothesis with the lower summed
-// cost wins and its smoothed trajectory is output from the first frame.
+// cost wins and its smoothed trajectory is output from the first frame. With
+// a detector and a face_weight, each frame's FaceCost (initialise.h: the
+// face says which way the athlete faces) of each hypothesis' best pose is
+// added to its sum, and the starting poses are ranked with it.
 // Tracking: one filter; a frame without a person, or `lost_after` frames in a
 // row below `lost_confidence`, ends the track (those frames are "lost", with
 // no pose) and the tracker searches again; a single frame below
@@ -41,6 +44,11 @@ struct TrackerOptions {
   int lost_after = 4;             // consecutive such frames that end it, >= 1
   double min_confidence = 0.15;   // a frame below this is lost on its own, [0, lost_confidence]
   int min_height_px = 20;         // smaller silhouettes are no athlete, >= 1
+  // Weight of the detector's face (FaceCost, initialise.h) in ranking the
+  // starting poses and deciding between the hypotheses, >= 0; 1 weighs each
+  // face reading as one cue joint. Off: at 1 it measured no gain on the
+  // synthetic sets, whose heads have no eyes or nose (docs/tracking.md).
+  double face_weight = 0;
   void Check() const;             // throws InvalidOptions naming the field
 };
 
@@ -84,6 +92,10 @@ class Tracker {
   bool TryStart(int64_t frame, const vision::Evidence& evidence, const KeypointEvidence* keypoints);
   void EmitFiltered(bool all, std::vector<TrackedFrame>* finished);
   void EndTrack(int lost_tail, std::vector<TrackedFrame>* finished);
+  // Adds each hypothesis' weighted FaceCost of this frame to face_cost_.
+  void AddFaceCosts(const KeypointEvidence* keypoints);
+  // Keeps the hypothesis of the least summed cost plus face cost (the first of equals).
+  void Decide();
 
   const PoseScorer& scorer_;
   TrackerOptions options_;
@@ -91,6 +103,7 @@ class Tracker {
   int decision_frames_ = 0;
   Mode mode_ = Mode::kSearching;
   std::vector<std::unique_ptr<ParticleFilter>> filters_;  // hypotheses; [0] once decided
+  std::vector<double> face_cost_;                          // per hypothesis, summed while deciding
   std::deque<Pending> pending_;
   FrameTarget target_;
   int low_streak_ = 0;
