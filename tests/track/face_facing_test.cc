@@ -174,7 +174,9 @@ void ExpectSameTrack(const std::vector<TrackedFrame>& a, const std::vector<Track
   for (size_t k = 0; k < a.size(); ++k) {
     ASSERT_EQ(a[k].status, b[k].status) << k;
     ASSERT_EQ(a[k].pose.has_value(), b[k].pose.has_value()) << k;
-    if (a[k].pose) EXPECT_EQ(a[k].pose->ToVector(), b[k].pose->ToVector()) << k;
+    if (a[k].pose) {
+      EXPECT_EQ(a[k].pose->ToVector(), b[k].pose->ToVector()) << k;
+    }
   }
 }
 
