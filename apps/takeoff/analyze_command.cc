@@ -34,6 +34,7 @@ struct AnalyzeFlags {
   std::string cue = "auto";
   double cue_weight = -1;     // -1: default
   double region_weight = 0;   // 0: no region term
+  double face_weight = 0;     // 0: the detector's face does not judge the start
   double athlete_height = 0;  // 0: not given
   double athlete_mass = 0;    // 0: not given
   std::string sex = "female";
@@ -76,6 +77,7 @@ int RunAnalyze(const AnalyzeFlags& flags, const GlobalFlags& global) {
   // (bench/track_accuracy.sh prints the trade-off) at two thirds of the CPU.
   if (flags.particles == 0 && options.keypoints != nullptr) options.tracker.filter.num_particles = 60;
   if (flags.cue_weight >= 0) options.tracker.scoring.cue_weight = static_cast<float>(flags.cue_weight);
+  options.tracker.face_weight = flags.face_weight;
   if (flags.region_weight > 0) {
     options.tracker.filter.region = true;
     options.tracker.scoring.region_weight = static_cast<float>(flags.region_weight);
@@ -143,6 +145,10 @@ Subcommand AddAnalyzeCommand(CLI::App& parent, const GlobalFlags& global) {
                   "Weight of the region term against the clone body's learned texture (paper Eq. 3; "
                   "default 0: off, as measured worse on the synthetic clips: docs/tracking.md)")
       ->check(CLI::Range(0.0, 10.0));
+  app->add_option("--face-weight", flags->face_weight,
+                  "Weight of the detector's face (nose ahead of the ears, the ears' order) in choosing the "
+                  "starting heading (default 0: off, as measured no better on the synthetic clips: docs/tracking.md)")
+      ->check(CLI::Range(0.0, 100.0));
   app->add_option("--threads", flags->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 256));
   app->add_option("--particles", flags->particles, "Particles per hypothesis (default 60 with a keypoint cue, 120 without)")
