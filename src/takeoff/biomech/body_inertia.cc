@@ -11,6 +11,7 @@
 #include "takeoff/body/skeleton.h"
 #include "takeoff/core/check.h"
 #include "takeoff/core/error.h"
+#include "takeoff/core/statistics.h"
 
 namespace takeoff {
 namespace {
@@ -36,12 +37,6 @@ Eigen::Matrix3d FrameAlong(const Eigen::Vector3d& u) {
 Eigen::Vector3d RotationVector(const Eigen::Matrix3d& r) {
   const Eigen::AngleAxisd aa(r);
   return aa.axis() * aa.angle();
-}
-
-double Median(std::vector<double> v) {
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  return v[mid];
 }
 
 }  // namespace
@@ -288,7 +283,7 @@ std::optional<SegmentLengths> MedianSegmentLengths(const BodySeries& series, int
     std::vector<double> v;
     v.reserve(all.size());
     for (const SegmentLengths& l : all) v.push_back(l.*field);
-    return Median(v);
+    return UpperMedian(v);
   };
   SegmentLengths l;
   for (double SegmentLengths::*field :

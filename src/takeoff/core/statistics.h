@@ -22,4 +22,15 @@ inline double Median(std::vector<double> values) {
   return median;
 }
 
+// The upper median of `values`: the middle one for an odd count, the upper
+// of the two middle ones for an even count (no averaging, so the result is
+// always one of the values); NaN for none. Takes a copy: it reorders its
+// argument.
+inline double UpperMedian(std::vector<double> values) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + mid, values.end());
+  return values[mid];
+}
+
 }  // namespace takeoff

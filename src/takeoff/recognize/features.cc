@@ -8,6 +8,7 @@
 
 #include "takeoff/body/joint_angles.h"
 #include "takeoff/core/error.h"
+#include "takeoff/core/statistics.h"
 #include "takeoff/motion/savitzky_golay.h"
 
 namespace takeoff::recognize {
@@ -50,13 +51,6 @@ double BodyLength(const BodySample& s) {
                              Distance(s, Keypoint::kRightKnee, Keypoint::kRightHip));
   return legs + Distance(s, Keypoint::kPelvis, Keypoint::kNeck) +
          Distance(s, Keypoint::kNeck, Keypoint::kHead);
-}
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  return v[mid];
 }
 
 double Quantile(std::vector<double> v, double q) {
@@ -196,7 +190,7 @@ FeatureSeries ComputeFeatures(const BodySeries& series, const FeatureOptions& op
     for (int k = 0; k < 4; ++k) foot_heights[k].push_back(s.at(kFeet[k]).z());
   }
   if (lengths.empty()) return out;
-  const double length = std::max(Median(lengths), 0.1);
+  const double length = std::max(UpperMedian(lengths), 0.1);
   out.body_length_m = length;
   std::array<double, 4> foot_reference{};
   for (int k = 0; k < 4; ++k) foot_reference[k] = Quantile(foot_heights[k], 0.1);

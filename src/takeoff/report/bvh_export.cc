@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "takeoff/core/error.h"
+#include "takeoff/core/statistics.h"
 #include "takeoff/io/atomic_file.h"
 #include "takeoff/report/analysis_series.h"
 #include "takeoff/report/streamed_text.h"
@@ -110,12 +111,6 @@ std::optional<Matrix3d> FrameFrom(const Vector3d& lateral, const Vector3d& up) {
   return r;
 }
 
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
-
 std::string Num(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.6f", std::abs(value) < 5e-7 ? 0.0 : value);
@@ -207,7 +202,7 @@ void EmitBvh(const io::AnalysisFile& analysis, Out& out) {
     for (const auto& pose : poses) {
       if (pose) samples.push_back(((*pose)[to] - (*pose)[from]).norm());
     }
-    length[j] = Median(samples);
+    length[j] = UpperMedian(samples);
   }
 
   std::string text = "HIERARCHY\n";
