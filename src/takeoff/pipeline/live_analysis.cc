@@ -4,20 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
-#include <filesystem>
 #include <memory>
 #include <opencv2/imgproc.hpp>
 #include <thread>
 #include <vector>
 
-#include "takeoff/body/mass_model.h"
 #include "takeoff/core/error.h"
 #include "takeoff/pipeline/athlete_setup.h"
 #include "takeoff/pipeline/detector_cue.h"
-#include "takeoff/track/body_outline.h"
+#include "takeoff/pipeline/tracker_start.h"
 #include "takeoff/track/camera_setup.h"
-#include "takeoff/track/frame_record.h"
-#include "takeoff/track/initialise.h"
 #include "takeoff/vision/export.h"
 
 namespace takeoff::pipeline {
@@ -152,10 +148,7 @@ class LiveSession {
   track::KeypointEvidence keypoints_;
 
   std::optional<AthleteSetup> setup_;
-  std::unique_ptr<Skeleton> skeleton_;
-  std::unique_ptr<MassModel> masses_;
-  std::unique_ptr<track::PoseScorer> scorer_;
-  std::unique_ptr<track::Tracker> tracker_;
+  StartedTracker started_;
   std::vector<track::TrackedFrame> finished_;
   std::vector<const io::FrameRecord*> given_;  // options_.poses' frames by frame number
 
@@ -185,18 +178,7 @@ void LiveSession::Learn(const cv::Mat& image) {
 }
 
 void LiveSession::StartTracker() {
-  skeleton_ = std::make_unique<Skeleton>(DefaultDimensions(setup_->athlete));
-  masses_ = std::make_unique<MassModel>(setup_->athlete, *skeleton_);
-  track::BodySolids solids = track::MakeBodySolids(*skeleton_, DefaultSegmentShapes(*skeleton_));
-  track::FrameTarget target;
-  target.Prepare(evidence_, options_.tracker.scoring.cover_samples);
-  const double radius_scale = track::FitRadiusScale(
-      *skeleton_, solids, setup_->camera, options_.tracker.scoring, target,
-      evidence_.status.athlete_box, {0.9, 1.0, 1.1, 1.2, 1.35}, 4, options_.tracker.start_fit);
-  track::ScaleRadii(radius_scale, &solids);
-  scorer_ = std::make_unique<track::PoseScorer>(*skeleton_, solids, setup_->camera,
-                                                options_.tracker.scoring);
-  tracker_ = std::make_unique<track::Tracker>(*scorer_, fps_, options_.tracker);
+  started_ = pipeline::StartTracker(*setup_, evidence_, fps_, options_.tracker);
   renderer_ = std::make_unique<report::OverlayRenderer>(setup_->camera, width_, height_, fps_,
                                                         options_.overlay);
 }
@@ -263,17 +245,12 @@ void LiveSession::Show(const io::FrameRecord& record, const char* caption) {
 
 void LiveSession::Emit() {
   for (const track::TrackedFrame& t : finished_) {
-    io::FrameRecord r;
-    r.frame = t.frame;
-    r.time_s = t.frame / fps_;
-    r.status = t.status;
-    r.confidence = t.confidence;
-    if (t.pose) track::FillPoseFields(*skeleton_, *masses_, setup_->camera, *t.pose, &r);
+    io::FrameRecord r = started_.Record(t, fps_);
     summary_.tracked_frames += r.status == io::FrameStatus::kTracked;
     summary_.lost_frames += r.status == io::FrameStatus::kLost;
-    Show(r, tracker_ ? nullptr
-                     : (r.status == io::FrameStatus::kLost ? "no athlete in the picture"
-                                                           : "looking for the athlete"));
+    Show(r, started_.tracker ? nullptr
+                             : (r.status == io::FrameStatus::kLost ? "no athlete in the picture"
+                                                                   : "looking for the athlete"));
     window_.push_back(std::move(r));
     while (window_.size() > window_frames_) window_.pop_front();
   }
@@ -290,16 +267,7 @@ void LiveSession::AnalyseWindow(bool final) {
   if (tracked < 3) return;
 
   const int64_t first = window_.front().frame;
-  io::AnalysisFile poses;
-  poses.video.path = std::filesystem::path(spec_).filename().string();
-  poses.video.fps = fps_;
-  poses.video.width = width_;
-  poses.video.height = height_;
-  poses.video.frames = newest - first + 1;
-  poses.camera = setup_->camera_file;
-  poses.athlete.height_m = setup_->athlete.stature;
-  poses.athlete.mass_kg = setup_->athlete.mass;
-  poses.athlete.sex = setup_->athlete.sex == Sex::kMale ? io::Sex::kMale : io::Sex::kFemale;
+  io::AnalysisFile poses = PosesFileHeader(spec_, fps_, width_, height_, newest - first + 1, *setup_);
   poses.frames.assign(window_.begin(), window_.end());
   for (io::FrameRecord& r : poses.frames) {
     r.frame -= first;
@@ -422,16 +390,16 @@ LiveSummary LiveSession::Run() {
       extractor_->Compute(held.image, &evidence_);
       // The detector runs before the setup, which reads it for the stature.
       const bool detected =
-          options_.keypoints != nullptr && (tracker_ || !evidence_.status.no_person) &&
-          options_.keypoints->Detect(stamp.index, held.image, CueHint(evidence_, tracker_.get()), &keypoints_);
-      if (!tracker_) {
+          options_.keypoints != nullptr && (started_.tracker || !evidence_.status.no_person) &&
+          options_.keypoints->Detect(stamp.index, held.image, CueHint(evidence_, started_.tracker.get()), &keypoints_);
+      if (!started_.tracker) {
         setup_ = AthleteSetupFrom(evidence_, {options_.camera, options_.stature_m, options_.mass_kg, options_.sex,
                                               options_.tracker.min_height_px, cv::Size(width_, height_)},
                                   detected ? &keypoints_ : nullptr);
         if (setup_) StartTracker();
       }
-      if (tracker_) {
-        tracker_->Push(stamp.index, evidence_, &finished_, detected ? &keypoints_ : nullptr);
+      if (started_.tracker) {
+        started_.tracker->Push(stamp.index, evidence_, &finished_, detected ? &keypoints_ : nullptr);
       } else {
         track::TrackedFrame t;
         t.frame = stamp.index;
@@ -444,8 +412,8 @@ LiveSummary LiveSession::Run() {
     }
     processing_.Add(Seconds(Clock::now() - read_end));
   }
-  if (tracker_) {
-    tracker_->Finish(&finished_);
+  if (started_.tracker) {
+    started_.tracker->Finish(&finished_);
     Emit();
   }
   AnalyseWindow(true);

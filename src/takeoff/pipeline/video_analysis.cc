@@ -4,7 +4,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <memory>
 
 #ifdef __GLIBC__
@@ -14,16 +13,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "takeoff/body/mass_model.h"
 #include "takeoff/core/error.h"
 #include "takeoff/core/progress.h"
 #include "takeoff/io/video_source.h"
 #include "takeoff/pipeline/athlete_setup.h"
 #include "takeoff/pipeline/detection_ahead.h"
 #include "takeoff/pipeline/detector_cue.h"
-#include "takeoff/track/camera_setup.h"
-#include "takeoff/track/frame_record.h"
-#include "takeoff/track/initialise.h"
+#include "takeoff/pipeline/tracker_start.h"
 #include "takeoff/vision/export.h"
 
 namespace takeoff::pipeline {
@@ -115,10 +111,8 @@ TrackingPass Track(const std::string& video, const VideoAnalysisOptions& options
   TrackingPass pass;
   pass.properties = properties;
   std::optional<AthleteSetup>& setup = pass.setup;
-  std::unique_ptr<Skeleton> skeleton;
-  std::unique_ptr<MassModel> masses;
-  std::unique_ptr<track::PoseScorer> scorer;
-  std::unique_ptr<track::Tracker> tracker;
+  StartedTracker started;
+  const std::unique_ptr<track::Tracker>& tracker = started.tracker;
   std::vector<track::TrackedFrame> finished;
   std::vector<io::FrameRecord>& records = pass.records;
   // One record per frame, kept to the end: reserved once when the container
@@ -127,17 +121,8 @@ TrackingPass Track(const std::string& video, const VideoAnalysisOptions& options
   if (properties.frame_count > 0) {
     records.reserve(static_cast<size_t>(std::min<int64_t>(properties.frame_count + 1, kMaxReservedFrames)));
   }
-  double radius_scale = 1.0;
   const double fps = properties.fps;
-  auto record = [&](const track::TrackedFrame& t) {
-    io::FrameRecord r;
-    r.frame = t.frame;
-    r.time_s = t.frame / fps;
-    r.status = t.status;
-    r.confidence = t.confidence;
-    if (t.pose) track::FillPoseFields(*skeleton, *masses, setup->camera, *t.pose, &r);
-    records.push_back(std::move(r));
-  };
+  auto record = [&](const track::TrackedFrame& t) { records.push_back(started.Record(t, fps)); };
 
   // Two frames in flight: frame t is tracked while the keypoint detector (if
   // any) works on frame t + 1, whose evidence is already computed.
@@ -172,19 +157,7 @@ TrackingPass Track(const std::string& video, const VideoAnalysisOptions& options
     Slot& next = slots[1 - current];
     const bool have_next = read(&next);
     if (!tracker) setup = AthleteSetupFrom(slot.evidence, setup_input, slot.detected ? &slot.keypoints : nullptr);
-    if (setup && !tracker) {
-      skeleton = std::make_unique<Skeleton>(DefaultDimensions(setup->athlete));
-      masses = std::make_unique<MassModel>(setup->athlete, *skeleton);
-      track::BodySolids solids = track::MakeBodySolids(*skeleton, DefaultSegmentShapes(*skeleton));
-      track::FrameTarget target;
-      target.Prepare(slot.evidence, options.tracker.scoring.cover_samples);
-      radius_scale = track::FitRadiusScale(*skeleton, solids, setup->camera, options.tracker.scoring, target,
-                                           slot.evidence.status.athlete_box, {0.9, 1.0, 1.1, 1.2, 1.35},
-                                           4, options.tracker.start_fit);
-      track::ScaleRadii(radius_scale, &solids);
-      scorer = std::make_unique<track::PoseScorer>(*skeleton, solids, setup->camera, options.tracker.scoring);
-      tracker = std::make_unique<track::Tracker>(*scorer, fps, options.tracker);
-    }
+    if (setup && !tracker) started = StartTracker(*setup, slot.evidence, fps, options.tracker);
     // The detector's view of the next frame, while this one is tracked.
     if (have_next && ahead) ahead->Start(next.stamp.index, &next.frame, hint(next), &next.keypoints);
     if (tracker) {
@@ -239,16 +212,8 @@ VideoAnalysis AnalyzeVideo(const std::string& video, const VideoAnalysisOptions&
     throw InputError(video + ": no athlete found in " + std::to_string(summary.frames) +
                      " frames (no whole, upright person the tracker could fit)");
   }
-  io::AnalysisFile poses;
-  poses.video.path = std::filesystem::path(video).filename().string();
-  poses.video.fps = fps;
-  poses.video.width = properties.width;
-  poses.video.height = properties.height;
-  poses.video.frames = summary.frames;
-  poses.camera = setup->camera_file;
-  poses.athlete.height_m = setup->athlete.stature;
-  poses.athlete.mass_kg = setup->athlete.mass;
-  poses.athlete.sex = setup->athlete.sex == Sex::kMale ? io::Sex::kMale : io::Sex::kFemale;
+  io::AnalysisFile poses =
+      PosesFileHeader(video, fps, properties.width, properties.height, summary.frames, *setup);
   poses.frames = std::move(records);
   PoseAnalysis analysis = AnalyzePoses(std::move(poses), options.biomech);
   result.analysis = std::move(analysis.analysis);
