@@ -51,7 +51,9 @@ TEST(StartTracker, BuildsTheTrackerForTheSetupsAthleteAndCamera) {
   const auto a = started.camera.Project(point);
   const auto b = setup->camera.Project(point);
   ASSERT_EQ(a.has_value(), b.has_value());
-  if (a) EXPECT_EQ(*a, *b);
+  if (a) {
+    EXPECT_EQ(*a, *b);
+  }
 }
 
 TEST(StartedTracker, RecordOfAFrameWithoutPoseCarriesNoPoseFields) {
