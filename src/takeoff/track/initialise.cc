@@ -90,9 +90,8 @@ std::optional<float> PairRow(const KeypointEvidence& keypoints, CueJoint left, C
 
 // The cue term's robust cost of `residual_px` at precision `sigma_px`.
 double RobustCost(double residual_px, double sigma_px, const ScoringOptions& scoring) {
-  const double c = scoring.cue_clamp;
   const double r = residual_px / sigma_px;
-  return c * c * std::log1p(r * r / (c * c));
+  return CueRobustCost(r * r, static_cast<double>(scoring.cue_clamp));
 }
 
 }  // namespace

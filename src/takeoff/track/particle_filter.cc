@@ -270,10 +270,13 @@ void ParticleFilter::Resample(int64_t frame, int round) {
 }
 
 void ParticleFilter::Step(int64_t frame, const FrameTarget& frame_target) {
-  // The frame as this hypothesis scores it: with the texture it has learned.
-  scored_target_ = frame_target;
-  scored_target_.SetAppearance(options_.region ? &appearance_ : nullptr);
-  const FrameTarget& target = scored_target_;
+  // With the region term, the frame as this hypothesis scores it: with the
+  // texture it has learned (a copy of the target, fixed-size); without, as given.
+  if (options_.region) {
+    scored_target_ = frame_target;
+    scored_target_.SetAppearance(&appearance_);
+  }
+  const FrameTarget& target = options_.region ? scored_target_ : frame_target;
   const int n = options_.num_particles;
   if (parents_.size() != static_cast<size_t>(n)) parents_.resize(n);
   Predict(frame);

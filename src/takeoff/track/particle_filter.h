@@ -141,7 +141,7 @@ class ParticleFilter {
   int64_t steps_ = 0;
   int64_t frame_ = 0;
   const FrameTarget* target_ = nullptr;
-  FrameTarget scored_target_;   // the frame with appearance_ set on it
+  FrameTarget scored_target_;   // the frame with appearance_ set on it (region term only)
   BodyAppearance appearance_;   // the clone body's texture, learned since Reset
   Pose best_pose_;
   FitQuality best_quality_;

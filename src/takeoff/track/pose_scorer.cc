@@ -420,15 +420,14 @@ float CueJointCost(const std::optional<Eigen::Vector2d>& pixel, const KeypointEv
   const auto& candidates = keypoints.candidates[joint];
   const float best_score = candidates[0].score;
   if (best_score < options.cue_min_score || best_score <= 0) return 0;
-  const float clamp2 = options.cue_clamp * options.cue_clamp;
-  float cost = 4.0f * clamp2;
+  float cost = 4.0f * options.cue_clamp * options.cue_clamp;
   if (pixel) {
     const Eigen::Vector2f p = pixel->cast<float>();
     for (int k = 0; k < count; ++k) {
       // A weaker peak costs up to two sigma more than the strongest.
       const float offset = 4.0f * (1.0f - candidates[k].score / best_score);
       const float d2 = (p - candidates[k].pixel).squaredNorm() / (sigma * sigma);
-      cost = std::min(cost, clamp2 * std::log1p(d2 / clamp2) + offset);
+      cost = std::min(cost, CueRobustCost(d2, options.cue_clamp) + offset);
     }
   }
   return options.cue_weight * best_score * cost;

@@ -43,6 +43,7 @@
 // allocates nothing.
 
 #include <array>
+#include <cmath>
 
 #include <opencv2/core.hpp>
 
@@ -84,6 +85,16 @@ struct ScoringOptions {
   float cue_swap_penalty = 1.5f;  // cost of a limb whose detected sides are swapped, sigma^2 units, >= 0
   void Check() const;             // throws InvalidOptions naming the field
 };
+
+// The cue term's robust cost of a residual of `r2` squared sigmas:
+// quadratic within a few sigma, clamp^2 log(1 + r2 / clamp^2) (Cauchy)
+// beyond. Whatever else reads the detector (the start's FaceCost) weighs it
+// the same way.
+template <typename T>
+T CueRobustCost(T r2, T clamp) {
+  const T clamp2 = clamp * clamp;
+  return clamp2 * std::log1p(r2 / clamp2);
+}
 
 // Samples per segment along the spine and across it (inside term).
 inline constexpr int kInsideAlong = 4;
