@@ -13,31 +13,13 @@
 #include "takeoff/geom/rotation.h"
 #include "takeoff/track/initialise.h"
 #include "takeoff/track/tracker.h"
-#include "tests/track/test_camera.h"
+#include "tests/track/test_world.h"
 
 namespace takeoff::track {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 240;
-
-struct World {
-  Skeleton skeleton{DefaultDimensions(Athlete::Default(Sex::kFemale))};
-  BodySolids solids = MakeBodySolids(skeleton, DefaultSegmentShapes(skeleton));
-  Camera camera = test_support::TestCamera();
-  PoseScorer scorer{skeleton, solids, camera, ScoringOptions()};
-};
-
-// Evidence whose silhouette is the union of the projected capsules of `pose`.
-void DrawEvidence(const World& world, const Pose& pose, vision::Evidence* evidence) {
-  cv::Mat mask = cv::Mat::zeros(kHeight, kWidth, CV_8UC1);
-  SegmentPoses segments;
-  ForwardKinematics(world.skeleton, pose, &segments);
-  ImageCapsules capsules;
-  ProjectSolids(world.camera, world.solids, segments, &capsules);
-  DrawCapsules(capsules, &mask);
-  vision::ReplaceSilhouette(mask, evidence);
-}
+using test_support::DrawEvidence;
+using test_support::World;
 
 // A standing pose 4 m in front of the camera, turned `heading` about the
 // vertical (0 faces +y, away from the camera; pi faces it).
@@ -110,7 +92,7 @@ TEST(FaceCost, PrefersTheFacingTheFaceWasSeenFromOverTheOppositeAndASideTurn) {
 StartingPose BestStart(const World& world, const Pose& truth, const KeypointEvidence* keypoints,
                        double face_weight = 1) {
   vision::Evidence evidence;
-  DrawEvidence(world, truth, &evidence);
+  DrawEvidence(world, &truth, &evidence);
   FrameTarget target;
   target.Prepare(evidence, 160);
   target.SetKeypoints(keypoints);
@@ -162,7 +144,7 @@ std::vector<TrackedFrame> Track(const World& world, double heading, const Keypoi
   for (int k = 0; k < 8; ++k) {
     Pose truth = Standing(world, heading + 0.01 * k);
     truth.angle(Dof::kLeftShoulderFlexion) = 0.2 + 0.03 * k;
-    DrawEvidence(world, truth, &evidence);
+    DrawEvidence(world, &truth, &evidence);
     tracker.Push(k, evidence, &out, keypoints);
   }
   tracker.Finish(&out);

@@ -17,35 +17,16 @@
 #include "takeoff/track/particle_filter.h"
 #include "takeoff/track/pose_space.h"
 #include "takeoff/track/tracker.h"
-#include "tests/track/test_camera.h"
+#include "tests/track/test_world.h"
 
 namespace takeoff::track {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 240;
-
+using test_support::DrawEvidence;
 using test_support::TestCamera;
-
-struct World {
-  Skeleton skeleton{DefaultDimensions(Athlete::Default(Sex::kFemale))};
-  BodySolids solids = MakeBodySolids(skeleton, DefaultSegmentShapes(skeleton));
-  Camera camera = TestCamera();
-  PoseScorer scorer{skeleton, solids, camera, ScoringOptions()};
-};
-
-// Evidence whose silhouette is the union of the projected capsules of `pose`.
-void DrawEvidence(const World& world, const Pose* pose, vision::Evidence* evidence) {
-  cv::Mat mask = cv::Mat::zeros(kHeight, kWidth, CV_8UC1);
-  if (pose) {
-    SegmentPoses segments;
-    ForwardKinematics(world.skeleton, *pose, &segments);
-    ImageCapsules capsules;
-    ProjectSolids(world.camera, world.solids, segments, &capsules);
-    DrawCapsules(capsules, &mask);
-  }
-  vision::ReplaceSilhouette(mask, evidence);
-}
+using test_support::kHeight;
+using test_support::kWidth;
+using test_support::World;
 
 // A frame drawn from `pose` and its scoring target (which refers to the
 // evidence's images, so the two live together and are not copied).
