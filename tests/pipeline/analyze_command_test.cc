@@ -109,7 +109,8 @@ TEST(AnalyzeCommand, AnEmptySceneIsAClearErrorAndWritesNothing) {
 TEST(AnalyzeCommand, BadFlagsAreUsageErrors) {
   TempDir dir;
   for (const char* flags : {"--athlete-height -1", "--athlete-height abc", "--particles 2",
-                                   "--sex robot", "--threads -3", "--cue bogus", "--cue-weight -1",
+                                   "--sex robot", "--threads -3", "--cue bogus", "--cue-weight -1", "--region-weight -0.1",
+                                   "--region-weight 11", "--region-weight abc", "--face-weight -1",
                                    "--cue movenet-lightning --keypoints-file k.json"}) {
     const ProgramRun run = Takeoff(dir, "analyze x.mp4 --out " + Quote(dir.File("out")) + " " + std::string(flags));
     EXPECT_EQ(run.exit_code, 2) << flags << ": " << run.err;
